@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(hil_sim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HIL_WERROR "Treat warnings as errors" OFF)
+set(HIL_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+option(HIL_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(HIL_BUILD_TESTS "Build tests and benchmarks" ON)
+
+include(cmake/HilWarnings.cmake)
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
+pkg_check_modules(SYSTEMD IMPORTED_TARGET libsystemd)
+find_program(LCM_GEN lcm-gen REQUIRED)
+
+if(HIL_SANITIZE)
+  add_compile_options(-fsanitize=${HIL_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${HIL_SANITIZE})
+endif()
+
+# Libraries, one per folder.
+add_subdirectory(model)
+add_subdirectory(dbc)
+add_subdirectory(can)
+add_subdirectory(lcmtypes)
+add_subdirectory(rt)
+add_subdirectory(tools)
+
+if(HIL_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/hil-sim)

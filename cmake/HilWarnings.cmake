@@ -1,0 +1,36 @@
+# Warning set for every target of ours. No -ffast-math anywhere: the tire models
+# guard their 0/0 cases explicitly and need IEEE semantics kept.
+function(hil_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
+  if(HIL_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# A GoogleTest executable registered with ctest, one test per TEST().
+#   hil_gtest(NAME test_foo SOURCES a.cpp LIBS hil_model LABELS unit)
+function(hil_gtest)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  hil_warnings(${T_NAME})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  if(NOT T_LABELS)
+    set(T_LABELS unit)
+  endif()
+  gtest_discover_tests(${T_NAME}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "HIL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# A Google Benchmark executable, also run by ctest briefly (label bench) so that
+# it cannot rot; scripts/bench runs them at full length.
+function(hil_benchmark)
+  cmake_parse_arguments(B "" "NAME" "SOURCES;LIBS" ${ARGN})
+  add_executable(${B_NAME} ${B_SOURCES})
+  hil_warnings(${B_NAME})
+  target_link_libraries(${B_NAME} PRIVATE ${B_LIBS} benchmark::benchmark)
+  add_test(NAME ${B_NAME} COMMAND ${B_NAME} --benchmark_min_time=0.01
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${B_NAME} PROPERTIES LABELS bench)
+endfunction()

@@ -1,0 +1,57 @@
+#pragma once
+// A message compiled once into a plan of byte-wise extract/insert steps.
+// decode() and encode() allocate nothing, take no locks and are safe on the
+// real-time thread. Values are indexed by the signal's index in Message::signals.
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "hil/dbc/database.hpp"
+
+namespace hil::dbc {
+
+struct DecodeResult {
+  std::size_t decoded = 0;   // signals written to phys (valid[i] = 1)
+  std::size_t missing = 0;   // signals not wholly inside a short frame (valid[i] = 0)
+  // Signals whose multiplexor selects another variant are neither: valid[i] = 0.
+};
+
+struct EncodeResult {
+  std::size_t saturated = 0;  // values clamped to [min, max] or to the raw range
+  std::size_t non_finite = 0; // NaN/inf inputs: encoded as the signal's start value (or 0), counted
+};
+
+class MessageCodec {
+ public:
+  explicit MessageCodec(const Message& message);  // keeps a pointer: message must outlive the codec
+  ~MessageCodec();
+  MessageCodec(MessageCodec&&) noexcept;
+  MessageCodec& operator=(MessageCodec&&) noexcept;
+
+  const Message& message() const { return *message_; }
+  std::size_t signal_count() const;
+  std::optional<std::size_t> signal_index(std::string_view name) const;
+
+  // data: the received payload (its size is the received length). phys and valid
+  // must have signal_count() elements.
+  DecodeResult decode(std::span<const std::uint8_t> data, std::span<double> phys,
+                      std::span<std::uint8_t> valid) const noexcept;
+  // Raw (integer) value of one signal, for counters, checksums and value tables.
+  std::uint64_t decode_raw(std::span<const std::uint8_t> data, std::size_t signal) const noexcept;
+
+  // Writes message().length bytes into data (which must be at least that long).
+  // phys must have signal_count() elements; signals inactive under the chosen
+  // multiplexor value are not written. Rounds half to even; saturates, never wraps.
+  EncodeResult encode(std::span<const double> phys, std::span<std::uint8_t> data) const noexcept;
+  void encode_raw(std::uint64_t raw, std::size_t signal, std::span<std::uint8_t> data) const noexcept;
+
+ private:
+  struct SignalPlan;  // defined by the implementation
+  const Message* message_;
+  std::vector<SignalPlan> plans_;
+};
+
+}  // namespace hil::dbc

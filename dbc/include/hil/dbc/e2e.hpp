@@ -1,0 +1,82 @@
+#pragma once
+// End-to-end protection of one message: a rolling counter signal and a checksum
+// signal. Receive check order: length -> checksum -> counter; the timeout is the
+// caller's (it owns the clock). Transmit: signals packed by the caller, then
+// protect() advances the counter and computes the checksum last.
+// No allocation after construction; safe on the real-time thread.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "hil/dbc/codec.hpp"
+
+namespace hil::dbc {
+
+enum class ChecksumAlgorithm : std::uint8_t {
+  kNone,
+  kCrc8SaeJ1850,     // poly 0x1D, init 0xFF, xorout 0xFF
+  kAutosarProfile1,  // E2E P01: CRC-8 SAE J1850 over data ID then data, counter wraps at 14
+  kAutosarProfile2,  // E2E P02: CRC-8H2F (poly 0x2F) with data ID list indexed by counter (0..15)
+  kByteSum,          // sum of the other payload bytes, mod 256
+  kNibbleSum,        // sum of the other payload nibbles plus counter, mod 16
+  kXor,              // XOR of the other payload bytes
+};
+
+struct E2eConfig {
+  std::string counter_signal;   // empty: no counter
+  std::string checksum_signal;  // empty: no checksum
+  ChecksumAlgorithm algorithm = ChecksumAlgorithm::kNone;
+  std::uint16_t data_id = 0;              // profile 1
+  std::vector<std::uint8_t> data_id_list; // profile 2: 16 entries
+  std::uint32_t max_counter_jump = 1;     // a jump larger than this is an error (1: every frame expected)
+};
+
+enum class E2eStatus : std::uint8_t {
+  kOk,
+  kFirstFrame,       // counter seeded, frame accepted
+  kWrongLength,
+  kChecksumError,
+  kCounterRepeated,  // same counter again (stuck)
+  kCounterJump,      // jump larger than max_counter_jump (lost frames)
+};
+
+const char* to_string(E2eStatus status);
+bool accepted(E2eStatus status);  // kOk or kFirstFrame
+
+class E2eReceiver {
+ public:
+  E2eReceiver(const MessageCodec& codec, const E2eConfig& config);  // throws std::invalid_argument
+  E2eStatus check(std::span<const std::uint8_t> data) noexcept;
+  void reset() noexcept;  // forget the counter seed (after a timeout)
+ private:
+  const MessageCodec* codec_;
+  E2eConfig config_;
+  std::optional<std::size_t> counter_index_, checksum_index_;
+  std::optional<std::uint64_t> last_counter_;
+};
+
+class E2eTransmitter {
+ public:
+  E2eTransmitter(const MessageCodec& codec, const E2eConfig& config);  // throws std::invalid_argument
+  // Advances the counter, writes it, then computes and writes the checksum.
+  void protect(std::span<std::uint8_t> data) noexcept;
+  std::uint64_t counter() const noexcept { return counter_; }
+  // Fault injection: hold the counter, skip ahead, or corrupt the checksum once.
+  void hold_counter(bool hold) noexcept { hold_counter_ = hold; }
+  void skip_counter(std::uint32_t steps) noexcept { pending_skip_ = steps; }
+  void corrupt_next_checksum() noexcept { corrupt_next_ = true; }
+
+ private:
+  const MessageCodec* codec_;
+  E2eConfig config_;
+  std::optional<std::size_t> counter_index_, checksum_index_;
+  std::uint64_t counter_ = 0;
+  bool hold_counter_ = false;
+  std::uint32_t pending_skip_ = 0;
+  bool corrupt_next_ = false;
+};
+
+}  // namespace hil::dbc
