@@ -1,0 +1,265 @@
+#include "hil/model/twin_track.hpp"
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "twin_track_dynamics.hpp"
+
+namespace hil::model {
+
+using detail::Evaluation;
+using detail::StateVector;
+using detail::StepInputs;
+using detail::WheelFriction;
+
+namespace {
+
+bool finite_inputs(const VehicleInputs& in) {
+  for (std::size_t i = 0; i < kWheelCount; ++i) {
+    if (!std::isfinite(in.steer_angle_rad[i]) || !std::isfinite(in.drive_torque_Nm[i]) ||
+        !std::isfinite(in.brake_torque_Nm[i]) || in.brake_torque_Nm[i] < 0.0) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void to_flat(const TwinTrackState& s, StateVector& x) {
+  x.segment<3>(detail::kVelocity) = s.velocity_body_mps;
+  x.segment<3>(detail::kAngularRate) = s.angular_rate_body_radps;
+  x.segment<3>(detail::kEuler) = s.euler_rad;
+  x.segment<3>(detail::kPosition) = s.position_earth_m;
+  x.segment<4>(detail::kWheelOmega) = s.wheel_omega_radps;
+  x.segment<4>(detail::kDeflectionX) = s.tire_deflection_x_m;
+  x.segment<4>(detail::kDeflectionY) = s.tire_deflection_y_m;
+}
+
+void from_flat(const StateVector& x, TwinTrackState& s) {
+  s.velocity_body_mps = x.segment<3>(detail::kVelocity);
+  s.angular_rate_body_radps = x.segment<3>(detail::kAngularRate);
+  s.euler_rad = x.segment<3>(detail::kEuler);
+  s.position_earth_m = x.segment<3>(detail::kPosition);
+  s.wheel_omega_radps = x.segment<4>(detail::kWheelOmega);
+  s.tire_deflection_x_m = x.segment<4>(detail::kDeflectionX);
+  s.tire_deflection_y_m = x.segment<4>(detail::kDeflectionY);
+}
+
+void validate(const TwinTrackParams& p) {
+  const bool ok = p.mass_kg > 0.0 && p.wheel_radius_m > 0.0 && p.wheel_inertia_kgm2 > 0.0 &&
+                  p.tire_transient.relaxation_length_x_m > 0.0 &&
+                  p.tire_transient.relaxation_length_y_m > 0.0 && p.max_substep_s > 0.0 &&
+                  p.max_step_s >= p.max_substep_s && std::fabs(p.inertia_kgm2.determinant()) > 0.0;
+  if (!ok) throw std::invalid_argument("TwinTrackModel: inconsistent parameters");
+}
+
+}  // namespace
+
+struct TwinTrackModel::Impl {
+  Impl(const TwinTrackParams& p, std::shared_ptr<const TireModel> front,
+       std::shared_ptr<const TireModel> rear)
+      : params(p),
+        front_tire(std::move(front)),
+        rear_tire(std::move(rear)),
+        dynamics(params, {front_tire.get(), front_tire.get(), rear_tire.get(), rear_tire.get()}),
+        powertrain(params.powertrain) {}
+
+  TwinTrackParams params;
+  std::shared_ptr<const TireModel> front_tire;
+  std::shared_ptr<const TireModel> rear_tire;
+  detail::TwinTrackDynamics dynamics;
+  Powertrain powertrain;
+  PerWheel steer_applied_rad{};
+  StateVector x = StateVector::Zero();
+  TwinTrackState state;
+  VehicleOutputs outputs;
+  double road_friction = 1.0;
+  std::uint64_t rejected = 0;
+  // Integrator scratch (no allocation per step).
+  StateVector k1, k2, k3, k4, stage;
+  StepInputs step_inputs;
+  WheelFriction friction;
+  Evaluation evaluation;
+
+  void substep(const VehicleInputs& in, double h);
+  void update_outputs();
+  void solve_static_equilibrium();
+};
+
+void TwinTrackModel::Impl::substep(const VehicleInputs& in, double h) {
+  // Steering actuator: road-wheel angle limit and rate limit (hand-wheel limits / ratio).
+  const auto& st = params.steering;
+  for (std::size_t i = 0; i < kWheelCount; ++i) {
+    const double target = std::clamp(in.steer_angle_rad[i], -st.max_road_wheel_angle_rad,
+                                     st.max_road_wheel_angle_rad);
+    const double max_change = st.max_road_wheel_rate_radps * h;
+    steer_applied_rad[i] += std::clamp(target - steer_applied_rad[i], -max_change, max_change);
+    step_inputs.cos_steer[i] = std::cos(steer_applied_rad[i]);
+    step_inputs.sin_steer[i] = std::sin(steer_applied_rad[i]);
+  }
+  PerWheel omega{};
+  for (std::size_t i = 0; i < kWheelCount; ++i) omega[i] = x[detail::kWheelOmega + int(i)];
+  step_inputs.drive_torque_Nm = powertrain.update(in.drive_torque_Nm, omega, h);
+  step_inputs.brake_torque_Nm = in.brake_torque_Nm;
+  step_inputs.road_friction = road_friction;
+
+  // Classic RK4; the stick-slip state is decided in the first stage and held.
+  dynamics.derivative(x, step_inputs, friction, true, k1, evaluation);
+  stage = x + 0.5 * h * k1;
+  dynamics.derivative(stage, step_inputs, friction, false, k2, evaluation);
+  stage = x + 0.5 * h * k2;
+  dynamics.derivative(stage, step_inputs, friction, false, k3, evaluation);
+  stage = x + h * k3;
+  dynamics.derivative(stage, step_inputs, friction, false, k4, evaluation);
+  x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+
+  // A spinning wheel whose resisting torque would reverse it stops exactly at zero;
+  // the next step decides whether it sticks.
+  for (std::size_t i = 0; i < kWheelCount; ++i) {
+    double& w = x[detail::kWheelOmega + int(i)];
+    if (friction.stuck[i] || w * friction.direction[i] < 0.0) w = 0.0;
+  }
+}
+
+void TwinTrackModel::Impl::update_outputs() {
+  WheelFriction probe = friction;
+  dynamics.derivative(x, step_inputs, probe, true, k1, evaluation);
+  from_flat(x, state);
+  VehicleOutputs& o = outputs;
+  o.position_earth_m = state.position_earth_m;
+  o.velocity_body_mps = state.velocity_body_mps;
+  o.angular_rate_body_radps = state.angular_rate_body_radps;
+  o.euler_rad = state.euler_rad;
+  const Eigen::Vector3d& w = state.angular_rate_body_radps;
+  const Eigen::Vector3d& p = params.imu_position_m;
+  o.imu_specific_force_mps2 = evaluation.specific_force_cg_mps2 +
+                              evaluation.angular_acceleration_radps2.cross(p) + w.cross(w.cross(p));
+  o.speed_over_ground_mps = std::hypot(k1[detail::kPosition], k1[detail::kPosition + 1]);
+  o.wheel = evaluation.wheel;
+}
+
+// Body height, roll and pitch at which the springs carry the vehicle at rest
+// (Newton's method, finite-difference Jacobian; start-up only).
+void TwinTrackModel::Impl::solve_static_equilibrium() {
+  auto residual = [this](const Eigen::Vector3d& q) {
+    StateVector probe_x = x;
+    probe_x[detail::kPosition + 2] = q[0];
+    probe_x[detail::kEuler] = q[1];
+    probe_x[detail::kEuler + 1] = q[2];
+    WheelFriction probe_friction;
+    dynamics.derivative(probe_x, step_inputs, probe_friction, true, k1, evaluation);
+    // Earth-vertical specific force must carry g; roll and pitch accelerations vanish.
+    const double sp = std::sin(q[1]), cp = std::cos(q[1]);
+    const double s_t = std::sin(q[2]), c_t = std::cos(q[2]);
+    const Eigen::Vector3d up(-s_t, sp * c_t, cp * c_t);
+    return Eigen::Vector3d(up.dot(evaluation.specific_force_cg_mps2) - params.gravity_mps2,
+                           evaluation.angular_acceleration_radps2.x(),
+                           evaluation.angular_acceleration_radps2.y());
+  };
+  const double total_stiffness =
+      2.0 * (params.spring_stiffness_front_Npm + params.spring_stiffness_rear_Npm);
+  Eigen::Vector3d q(params.wheel_radius_m + params.spring_free_length_m +
+                        params.cg_to_spring_anchor_m -
+                        params.mass_kg * params.gravity_mps2 / total_stiffness,
+                    0.0, 0.0);
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    const Eigen::Vector3d f = residual(q);
+    Eigen::Matrix3d jacobian;
+    for (int j = 0; j < 3; ++j) {
+      Eigen::Vector3d dq = q;
+      dq[j] += 1e-7;
+      jacobian.col(j) = (residual(dq) - f) / 1e-7;
+    }
+    const Eigen::Vector3d delta = jacobian.partialPivLu().solve(f);
+    q -= delta;
+    if (delta.cwiseAbs().maxCoeff() < 1e-13) break;
+  }
+  x[detail::kPosition + 2] = q[0];
+  x[detail::kEuler] = q[1];
+  x[detail::kEuler + 1] = q[2];
+}
+
+TwinTrackModel::TwinTrackModel(const TwinTrackParams& params,
+                               std::shared_ptr<const TireModel> front_tire,
+                               std::shared_ptr<const TireModel> rear_tire) {
+  validate(params);
+  if (!front_tire || !rear_tire) throw std::invalid_argument("TwinTrackModel: tire missing");
+  impl_ = std::make_unique<Impl>(params, std::move(front_tire), std::move(rear_tire));
+  reset(InitialCondition{});
+}
+
+TwinTrackModel::~TwinTrackModel() = default;
+
+StepStatus TwinTrackModel::step(const VehicleInputs& inputs, double dt_s) {
+  Impl& m = *impl_;
+  if (!finite_inputs(inputs) || !std::isfinite(dt_s) || !(dt_s > 0.0) ||
+      dt_s > m.params.max_step_s) {
+    ++m.rejected;
+    return StepStatus::kRejectedInput;
+  }
+  const StateVector saved_x = m.x;
+  const PerWheel saved_steer = m.steer_applied_rad;
+  const Powertrain saved_powertrain = m.powertrain;
+  const double substeps = std::ceil(dt_s / m.params.max_substep_s * (1.0 - 1e-12));
+  const double h = dt_s / substeps;
+  for (int k = 0; k < static_cast<int>(substeps); ++k) m.substep(inputs, h);
+  if (!m.x.allFinite() || std::cos(m.x[detail::kEuler + 1]) < 1e-2) {
+    m.x = saved_x;
+    m.steer_applied_rad = saved_steer;
+    m.powertrain = saved_powertrain;
+    ++m.rejected;
+    return StepStatus::kRejectedState;
+  }
+  m.outputs.time_s += dt_s;
+  m.update_outputs();
+  return StepStatus::kOk;
+}
+
+const VehicleOutputs& TwinTrackModel::outputs() const { return impl_->outputs; }
+
+void TwinTrackModel::reset(const InitialCondition& initial) {
+  Impl& m = *impl_;
+  m.x.setZero();
+  m.x[detail::kVelocity] = initial.speed_mps;
+  m.x[detail::kEuler + 2] = initial.yaw_rad;
+  for (int i = 0; i < 4; ++i) {
+    m.x[detail::kWheelOmega + i] = initial.speed_mps / m.params.wheel_radius_m;
+  }
+  m.steer_applied_rad = {};
+  m.powertrain.reset();
+  m.step_inputs = StepInputs{};
+  m.step_inputs.cos_steer = {1.0, 1.0, 1.0, 1.0};
+  m.step_inputs.road_friction = m.road_friction;
+  m.friction = WheelFriction{};
+  m.solve_static_equilibrium();
+  m.rejected = 0;
+  m.outputs = VehicleOutputs{};
+  m.update_outputs();
+}
+
+void TwinTrackModel::set_road_friction(double scale) {
+  if (!std::isfinite(scale) || scale < 0.0) {
+    ++impl_->rejected;
+    return;
+  }
+  impl_->road_friction = scale;
+}
+
+std::uint64_t TwinTrackModel::rejected_steps() const { return impl_->rejected; }
+
+const TwinTrackParams& TwinTrackModel::params() const { return impl_->params; }
+
+const TireModel& TwinTrackModel::tire(std::size_t wheel) const {
+  return wheel < 2 ? *impl_->front_tire : *impl_->rear_tire;
+}
+
+const TwinTrackState& TwinTrackModel::state() const { return impl_->state; }
+
+void TwinTrackModel::set_state(const TwinTrackState& state) {
+  to_flat(state, impl_->x);
+  impl_->update_outputs();
+}
+
+}  // namespace hil::model

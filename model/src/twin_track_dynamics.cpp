@@ -1,0 +1,178 @@
+#include "twin_track_dynamics.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace hil::model::detail {
+namespace {
+
+// Weight of the low-speed damping: 1 at standstill, 0 from fade_speed up (smooth).
+double low_speed_weight(double speed_mps, double fade_speed_mps) {
+  if (!(speed_mps < fade_speed_mps)) return 0.0;
+  return 0.5 * (1.0 + std::cos(std::numbers::pi * speed_mps / fade_speed_mps));
+}
+
+}  // namespace
+
+TwinTrackDynamics::TwinTrackDynamics(const TwinTrackParams& params,
+                                     const std::array<const TireModel*, kWheelCount>& tires)
+    : p_(params), tires_(tires), inertia_inverse_(params.inertia_kgm2.inverse()) {
+  const double h = params.cg_to_spring_anchor_m;
+  anchor_[kFrontLeft] = {params.cg_to_front_axle_m, params.cg_to_left_track_m, -h};
+  anchor_[kFrontRight] = {params.cg_to_front_axle_m, -params.cg_to_right_track_m, -h};
+  anchor_[kRearLeft] = {-params.cg_to_rear_axle_m, params.cg_to_left_track_m, -h};
+  anchor_[kRearRight] = {-params.cg_to_rear_axle_m, -params.cg_to_right_track_m, -h};
+  for (std::size_t i = 0; i < kWheelCount; ++i) {
+    const bool front = i < 2;
+    spring_Npm_[i] = front ? params.spring_stiffness_front_Npm : params.spring_stiffness_rear_Npm;
+    damper_Nspm_[i] = front ? params.damping_front_Nspm : params.damping_rear_Nspm;
+  }
+}
+
+void TwinTrackDynamics::derivative(const StateVector& x, const StepInputs& u,
+                                   WheelFriction& friction, bool decide_friction, StateVector& dx,
+                                   Evaluation& ev) const {
+  const Eigen::Vector3d v = x.segment<3>(kVelocity);
+  const Eigen::Vector3d w = x.segment<3>(kAngularRate);
+  const double phi = x[kEuler];
+  const double theta = x[kEuler + 1];
+  const double psi = x[kEuler + 2];
+  const double s_phi = std::sin(phi), c_phi = std::cos(phi);
+  const double s_theta = std::sin(theta), c_theta = std::cos(theta);
+  const double s_psi = std::sin(psi), c_psi = std::cos(psi);
+
+  // E_T_V = Rz(psi) * L with the level (yaw-free) rotation L = Ry(theta) Rx(phi);
+  // its third row is the corrected row of eq. (2): [-sin T, sin p cos T, cos p cos T].
+  Eigen::Matrix3d level;
+  level << c_theta, s_phi * s_theta, c_phi * s_theta,  //
+      0.0, c_phi, -s_phi,                              //
+      -s_theta, s_phi * c_theta, c_phi * c_theta;
+  const Eigen::Vector3d up_body = level.row(2).transpose();  // earth z in body axes
+
+  const double r = p_.wheel_radius_m;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  const auto& tt = p_.tire_transient;
+
+  for (std::size_t i = 0; i < kWheelCount; ++i) {
+    const Eigen::Vector3d& r_anchor = anchor_[i];
+    // Suspension (eq. 5): spring length from the anchor height above the wheel
+    // centre, which rides at z = r on a flat road; acting along earth z.
+    const double spring_length = x[kPosition + 2] + up_body.dot(r_anchor) - r;
+    const Eigen::Vector3d anchor_velocity = v + w.cross(r_anchor);
+    const double spring_length_rate = up_body.dot(anchor_velocity);
+    const double compression = p_.spring_free_length_m - spring_length;
+    double Fz = 0.0;
+    if (compression > 0.0) {
+      Fz = std::max(0.0, spring_Npm_[i] * compression - damper_Nspm_[i] * spring_length_rate);
+    }
+    // Wheel centre (eqs. 9, 10) and its velocity in wheel axes (eq. 8): wheel axes are
+    // level, heading psi + delta (eq. 1).
+    const Eigen::Vector3d r_wheel = r_anchor - spring_length * up_body;
+    const Eigen::Vector3d v_wheel = v + w.cross(r_wheel) - spring_length_rate * up_body;
+    const Eigen::Vector2d v_level = level.topRows<2>() * v_wheel;
+    const double cd = u.cos_steer[i], sd = u.sin_steer[i];
+    const double Vx = cd * v_level.x() + sd * v_level.y();
+    const double Vy = -sd * v_level.x() + cd * v_level.y();
+
+    // Slips (eqs. 6, 7, ISO-W signs) through first-order relaxation: the deflection
+    // u follows du/dt = slip velocity - Vref u / sigma, so that at steady state
+    // u / sigma is the text's slip with the text's denominators; at standstill the
+    // tire is a spring and nothing is divided by zero.
+    const double omega = x[kWheelOmega + static_cast<int>(i)];
+    const double ux = x[kDeflectionX + static_cast<int>(i)];
+    const double uy = x[kDeflectionY + static_cast<int>(i)];
+    const double Vsx = r * omega - Vx;
+    const double Vref_x = std::max(std::fabs(Vx), std::fabs(r * omega));
+    const double Vref_y = std::max(std::fabs(Vx), std::fabs(Vy));
+    const double dux = Vsx - Vref_x * ux / tt.relaxation_length_x_m;
+    const double duy = -Vy - Vref_y * uy / tt.relaxation_length_y_m;
+    dx[kDeflectionX + static_cast<int>(i)] = dux;
+    dx[kDeflectionY + static_cast<int>(i)] = duy;
+    const double kappa =
+        ux / tt.relaxation_length_x_m +
+        tt.low_speed_damping_x_s_per_m * low_speed_weight(Vref_x, tt.fade_speed_mps) * dux;
+    const double tan_alpha =
+        uy / tt.relaxation_length_y_m +
+        tt.low_speed_damping_y_s_per_m * low_speed_weight(Vref_y, tt.fade_speed_mps) * duy;
+    TireInput tire_in;
+    tire_in.Fz_N = Fz;
+    tire_in.kappa = kappa;
+    tire_in.alpha_rad = std::atan(tan_alpha);
+    tire_in.Vx_mps = Vx;
+    tire_in.road_friction = u.road_friction;
+    const TireForces tf = tires_[i]->evaluate(tire_in);
+
+    // Tire and spring forces act at the anchor (eq. 4); the aligning moment about
+    // the earth vertical through the wheel.
+    const Eigen::Vector3d f_level(cd * tf.Fx_N - sd * tf.Fy_N, sd * tf.Fx_N + cd * tf.Fy_N, Fz);
+    const Eigen::Vector3d f_body = level.transpose() * f_level;
+    force += f_body;
+    moment += r_anchor.cross(f_body) + tf.Mz_Nm * up_body;
+
+    // Wheel spin (eq. 20) with the resisting torque (brake + rolling resistance) as
+    // Coulomb friction with stiction.
+    const double drive = u.drive_torque_Nm[i];
+    const double resist_capacity =
+        u.brake_torque_Nm[i] + p_.rolling_resistance_coefficient * Fz * r;
+    const double unresisted = drive - r * tf.Fx_N;
+    if (decide_friction) {
+      if (omega != 0.0) {
+        friction.stuck[i] = false;
+        friction.direction[i] = omega > 0.0 ? 1.0 : -1.0;
+      } else {
+        friction.stuck[i] = std::fabs(unresisted) <= resist_capacity;
+        friction.direction[i] = unresisted >= 0.0 ? 1.0 : -1.0;
+      }
+    }
+    double resisting = 0.0;
+    double omega_dot = 0.0;
+    if (friction.stuck[i]) {
+      resisting = -unresisted;
+    } else {
+      resisting = -friction.direction[i] * resist_capacity;
+      omega_dot = (unresisted + resisting) / p_.wheel_inertia_kgm2;
+    }
+    dx[kWheelOmega + static_cast<int>(i)] = omega_dot;
+
+    WheelOutputs& wo = ev.wheel[i];
+    wo.omega_radps = omega;
+    wo.speed_mps = omega * r;
+    wo.slip_ratio = kappa;
+    wo.slip_angle_rad = tire_in.alpha_rad;
+    wo.Fz_N = Fz;
+    wo.Fx_N = tf.Fx_N;
+    wo.Fy_N = tf.Fy_N;
+    wo.Mz_Nm = tf.Mz_Nm;
+    wo.drive_torque_Nm = drive;
+    wo.brake_torque_Nm =
+        resist_capacity > 0.0 ? resisting * u.brake_torque_Nm[i] / resist_capacity : 0.0;
+  }
+
+  // Aerodynamic drag at the centre of pressure (eqs. 3, 4).
+  const double drag_gain = 0.5 * p_.drag_coefficient * p_.air_density_kgpm3 * p_.frontal_area_m2 *
+                           std::hypot(v.x(), v.y());
+  const Eigen::Vector3d f_aero(-drag_gain * v.x(), -drag_gain * v.y(), 0.0);
+  force += f_aero;
+  moment += p_.aero_centre_of_pressure_m.cross(f_aero);
+
+  // Newton-Euler (eqs. 3, 4).
+  ev.specific_force_cg_mps2 = force / p_.mass_kg;
+  dx.segment<3>(kVelocity) = ev.specific_force_cg_mps2 - p_.gravity_mps2 * up_body - w.cross(v);
+  ev.angular_acceleration_radps2 = inertia_inverse_ * (moment - w.cross(p_.inertia_kgm2 * w));
+  dx.segment<3>(kAngularRate) = ev.angular_acceleration_radps2;
+
+  // ZYX Euler angle kinematics and position (E_T_V v).
+  const double yaw_term = w.y() * s_phi + w.z() * c_phi;
+  dx[kEuler] = w.x() + yaw_term * s_theta / c_theta;
+  dx[kEuler + 1] = w.y() * c_phi - w.z() * s_phi;
+  dx[kEuler + 2] = yaw_term / c_theta;
+  const Eigen::Vector3d v_level = level * v;
+  dx[kPosition] = c_psi * v_level.x() - s_psi * v_level.y();
+  dx[kPosition + 1] = s_psi * v_level.x() + c_psi * v_level.y();
+  dx[kPosition + 2] = v_level.z();
+}
+
+}  // namespace hil::model::detail
