@@ -143,17 +143,23 @@ void TwinTrackModel::Impl::update_outputs() {
 // Body height, roll and pitch at which the springs carry the vehicle at rest
 // (Newton's method, finite-difference Jacobian; start-up only).
 void TwinTrackModel::Impl::solve_static_equilibrium() {
-  auto residual = [this](const Eigen::Vector3d& q) {
+  const double speed = x[detail::kVelocity];
+  auto set_attitude = [speed](StateVector& target, const Eigen::Vector3d& q) {
+    target[detail::kPosition + 2] = q[0];
+    target[detail::kEuler] = q[1];
+    target[detail::kEuler + 1] = q[2];
+    // The velocity is horizontal in earth axes: v = L^T (speed, 0, 0).
+    const double sp = std::sin(q[1]), cp = std::cos(q[1]);
+    const double s_t = std::sin(q[2]), c_t = std::cos(q[2]);
+    target.segment<3>(detail::kVelocity) = speed * Eigen::Vector3d(c_t, sp * s_t, cp * s_t);
+    return Eigen::Vector3d(-s_t, sp * c_t, cp * c_t);  // earth z in body axes
+  };
+  auto residual = [this, &set_attitude](const Eigen::Vector3d& q) {
     StateVector probe_x = x;
-    probe_x[detail::kPosition + 2] = q[0];
-    probe_x[detail::kEuler] = q[1];
-    probe_x[detail::kEuler + 1] = q[2];
+    const Eigen::Vector3d up = set_attitude(probe_x, q);
     WheelFriction probe_friction;
     dynamics.derivative(probe_x, step_inputs, probe_friction, true, k1, evaluation);
     // Earth-vertical specific force must carry g; roll and pitch accelerations vanish.
-    const double sp = std::sin(q[1]), cp = std::cos(q[1]);
-    const double s_t = std::sin(q[2]), c_t = std::cos(q[2]);
-    const Eigen::Vector3d up(-s_t, sp * c_t, cp * c_t);
     return Eigen::Vector3d(up.dot(evaluation.specific_force_cg_mps2) - params.gravity_mps2,
                            evaluation.angular_acceleration_radps2.x(),
                            evaluation.angular_acceleration_radps2.y());
@@ -176,9 +182,7 @@ void TwinTrackModel::Impl::solve_static_equilibrium() {
     q -= delta;
     if (delta.cwiseAbs().maxCoeff() < 1e-13) break;
   }
-  x[detail::kPosition + 2] = q[0];
-  x[detail::kEuler] = q[1];
-  x[detail::kEuler + 1] = q[2];
+  set_attitude(x, q);
 }
 
 TwinTrackModel::TwinTrackModel(const TwinTrackParams& params,
