@@ -30,6 +30,11 @@ double sgn(double x) { return static_cast<double>((x > 0.0) - (x < 0.0)); }
 
 double curvature(double E) { return std::min(E, 1.0); }  // MF-Tyre limit check: E <= 1
 
+// cos(atan(x)) and sin(2 atan(x)) without the trigonometry (exact identities; the
+// model evaluates them several times per call).
+double cos_atan(double x) { return 1.0 / std::sqrt(1.0 + x * x); }
+double sin_2atan(double x) { return 2.0 * x / (1.0 + x * x); }
+
 // The Magic Formula argument C atan(B x - E (B x - atan(B x))).
 double magic_angle(double B, double C, double E, double x) {
   const double Bx = B * x;
@@ -88,7 +93,7 @@ double slip_stiffness_x(const Pac2002Parameters& p, double Fz_N, double dfz) {
 
 double cornering_stiffness_y(const Pac2002Parameters& p, double Fz_N, double gamma_y) {
   const double Fz0 = p.FNOMIN * p.LFZO;
-  return p.PKY1 * Fz0 * std::sin(2.0 * std::atan(Fz_N / guarded(p.PKY2 * Fz0))) *
+  return p.PKY1 * Fz0 * sin_2atan(Fz_N / guarded(p.PKY2 * Fz0)) *
          (1.0 - p.PKY3 * std::abs(gamma_y)) * p.LKY;
 }
 
@@ -132,9 +137,13 @@ Pac2002Tire::Pac2002Tire(const Pac2002Parameters& parameters, std::string name)
   }
 }
 
-TireForces Pac2002Tire::evaluate(const TireInput& in) const { return evaluate_details(in).forces; }
+TireForces Pac2002Tire::evaluate(const TireInput& in) const { return compute(in, false).forces; }
 
 Pac2002Details Pac2002Tire::evaluate_details(const TireInput& in) const {
+  return compute(in, true);
+}
+
+Pac2002Details Pac2002Tire::compute(const TireInput& in, bool with_pure_moment) const {
   Pac2002Details d;
   if (!all_finite(in) || in.Fz_N <= 0.0) return d;  // wheel in the air or bad input
   const Pac2002Parameters& p = p_;
@@ -201,27 +210,30 @@ Pac2002Details Pac2002Tire::evaluate_details(const TireInput& in) const {
   const double Br = p.QBZ9 * p.LKY / guarded(lmuy) + p.QBZ10 * By * Cy;
   const double Dr =
       Fz * ((p.QDZ6 + p.QDZ7 * dfz) * p.LRES + (p.QDZ8 + p.QDZ9 * dfz) * gamma_z) * R0 * lmuy;
-  const double t0 = Dt * std::cos(magic_angle(Bt, Ct, Et, alpha_t)) * cos_alpha;
-  const double Mzr0 = Dr * std::cos(std::atan(Br * alpha_r)) * cos_alpha;
-  const double Mz0 = -t0 * Fy0 + Mzr0;
+  // The pure moment is not part of the combined result: only for the details.
+  double Mz0 = 0.0;
+  if (with_pure_moment) {
+    const double t0 = Dt * std::cos(magic_angle(Bt, Ct, Et, alpha_t)) * cos_alpha;
+    Mz0 = -t0 * Fy0 + Dr * cos_atan(Br * alpha_r) * cos_alpha;
+  }
 
   // Combined slip: Fx weighted by alpha.
   const double SHxa = p.RHX1;
   const double Exa = curvature(p.REX1 + p.REX2 * dfz);
   const double Cxa = p.RCX1;
-  const double Bxa = p.RBX1 * std::cos(std::atan(p.RBX2 * kappa)) * p.LXAL;
+  const double Bxa = p.RBX1 * cos_atan(p.RBX2 * kappa) * p.LXAL;
   const double Gxa0 = std::cos(magic_angle(Bxa, Cxa, Exa, SHxa));
   const double Gxa = std::cos(magic_angle(Bxa, Cxa, Exa, alpha_star + SHxa)) / guarded(Gxa0);
   const double Fx = Gxa * Fx0;
 
   // Combined slip: Fy weighted by kappa, plus the kappa-induced side force.
-  const double DVyk = mu_y * Fz * (p.RVY1 + p.RVY2 * dfz + p.RVY3 * gamma) *
-                      std::cos(std::atan(p.RVY4 * alpha_star));
+  const double DVyk =
+      mu_y * Fz * (p.RVY1 + p.RVY2 * dfz + p.RVY3 * gamma) * cos_atan(p.RVY4 * alpha_star);
   const double SVyk = DVyk * std::sin(p.RVY5 * std::atan(p.RVY6 * kappa)) * p.LVYKA;
   const double SHyk = p.RHY1 + p.RHY2 * dfz;
   const double Eyk = curvature(p.REY1 + p.REY2 * dfz);
   const double Cyk = p.RCY1;
-  const double Byk = p.RBY1 * std::cos(std::atan(p.RBY2 * (alpha_star - p.RBY3))) * p.LYKA;
+  const double Byk = p.RBY1 * cos_atan(p.RBY2 * (alpha_star - p.RBY3)) * p.LYKA;
   const double Gyk0 = std::cos(magic_angle(Byk, Cyk, Eyk, SHyk));
   const double Gyk = std::cos(magic_angle(Byk, Cyk, Eyk, kappa + SHyk)) / guarded(Gyk0);
   const double Fy = Gyk * Fy0 + SVyk;
@@ -232,7 +244,7 @@ Pac2002Details Pac2002Tire::evaluate_details(const TireInput& in) const {
   const double alpha_t_eq = std::sqrt(alpha_t * alpha_t + kappa_equiv2) * sgn(alpha_t);
   const double alpha_r_eq = std::sqrt(alpha_r * alpha_r + kappa_equiv2) * sgn(alpha_r);
   const double t = Dt * std::cos(magic_angle(Bt, Ct, Et, alpha_t_eq)) * cos_alpha;
-  const double Mzr = Dr * std::cos(std::atan(Br * alpha_r_eq)) * cos_alpha;
+  const double Mzr = Dr * cos_atan(Br * alpha_r_eq) * cos_alpha;
   const double s = R0 * (p.SSZ1 + p.SSZ2 * (Fy / Fz0) + (p.SSZ3 + p.SSZ4 * dfz) * gamma_z) * p.LS;
   const double Mz = -t * (Fy - SVyk) + Mzr + s * Fx;
 
