@@ -114,6 +114,7 @@ void TwinTrackModel::Impl::substep(const VehicleInputs& in, double h) {
   stage = x + h * k3;
   dynamics.derivative(stage, step_inputs, friction, false, k4, evaluation);
   x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  dynamics.limit_low_speed_deflection(x, evaluation);
 
   // A spinning wheel whose resisting torque would reverse it stops exactly at zero;
   // the next step decides whether it sticks.

@@ -14,6 +14,29 @@ double low_speed_weight(double speed_mps, double fade_speed_mps) {
   return 0.5 * (1.0 + std::cos(std::numbers::pi * speed_mps / fade_speed_mps));
 }
 
+// Largest pure-slip force over slips up to 1 (or slip angles up to 45 deg) divided by
+// the zero-slip stiffness: the slip at which the tire's linear spring would carry the
+// peak force.
+double peak_slip(const TireModel& tire, double Fz, bool longitudinal) {
+  TireInput in;
+  in.Fz_N = Fz;
+  in.Vx_mps = 10.0;
+  double peak = 0.0;
+  for (int k = 1; k <= 1000; ++k) {
+    const double slip = 1e-3 * k;
+    if (longitudinal) {
+      in.kappa = slip;
+    } else {
+      in.alpha_rad = std::atan(slip);
+    }
+    const TireForces f = tire.evaluate(in);
+    peak = std::max(peak, std::fabs(longitudinal ? f.Fx_N : f.Fy_N));
+  }
+  const double stiffness =
+      longitudinal ? tire.longitudinal_stiffness_N(Fz) : tire.cornering_stiffness_N_per_rad(Fz);
+  return stiffness > 0.0 ? std::min(1.0, peak / stiffness) : 1.0;
+}
+
 }  // namespace
 
 TwinTrackDynamics::TwinTrackDynamics(const TwinTrackParams& params,
@@ -28,6 +51,28 @@ TwinTrackDynamics::TwinTrackDynamics(const TwinTrackParams& params,
     const bool front = i < 2;
     spring_Npm_[i] = front ? params.spring_stiffness_front_Npm : params.spring_stiffness_rear_Npm;
     damper_Nspm_[i] = front ? params.damping_front_Nspm : params.damping_rear_Nspm;
+    const double axle_share =
+        (front ? params.cg_to_rear_axle_m : params.cg_to_front_axle_m) / params.wheelbase_m();
+    const double static_load = 0.5 * params.mass_kg * params.gravity_mps2 * axle_share;
+    peak_slip_x_[i] = peak_slip(*tires[i], static_load, true);
+    peak_slip_y_[i] = peak_slip(*tires[i], static_load, false);
+  }
+}
+
+void TwinTrackDynamics::limit_low_speed_deflection(StateVector& x, const Evaluation& ev) const {
+  const auto& tt = p_.tire_transient;
+  for (std::size_t i = 0; i < kWheelCount; ++i) {
+    const int n = static_cast<int>(i);
+    const double wx = low_speed_weight(ev.reference_speed_x_mps[i], tt.fade_speed_mps);
+    if (wx > 0.0) {
+      const double limit = tt.relaxation_length_x_m * peak_slip_x_[i] / wx;
+      x[kDeflectionX + n] = std::clamp(x[kDeflectionX + n], -limit, limit);
+    }
+    const double wy = low_speed_weight(ev.reference_speed_y_mps[i], tt.fade_speed_mps);
+    if (wy > 0.0) {
+      const double limit = tt.relaxation_length_y_m * peak_slip_y_[i] / wy;
+      x[kDeflectionY + n] = std::clamp(x[kDeflectionY + n], -limit, limit);
+    }
   }
 }
 
@@ -89,6 +134,8 @@ void TwinTrackDynamics::derivative(const StateVector& x, const StepInputs& u,
     const double Vref_y = std::max(std::fabs(Vx), std::fabs(Vy));
     const double dux = Vsx - Vref_x * ux / tt.relaxation_length_x_m;
     const double duy = -Vy - Vref_y * uy / tt.relaxation_length_y_m;
+    ev.reference_speed_x_mps[i] = Vref_x;
+    ev.reference_speed_y_mps[i] = Vref_y;
     dx[kDeflectionX + static_cast<int>(i)] = dux;
     dx[kDeflectionY + static_cast<int>(i)] = duy;
     const double kappa =

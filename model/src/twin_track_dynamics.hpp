@@ -40,6 +40,8 @@ struct WheelFriction {
 // What one evaluation computes besides the derivative (for outputs and the stick test).
 struct Evaluation {
   std::array<WheelOutputs, kWheelCount> wheel{};
+  PerWheel reference_speed_x_mps{};  // Vref of the relaxation equations
+  PerWheel reference_speed_y_mps{};
   Eigen::Vector3d specific_force_cg_mps2 = Eigen::Vector3d::Zero();
   Eigen::Vector3d angular_acceleration_radps2 = Eigen::Vector3d::Zero();
 };
@@ -54,6 +56,10 @@ class TwinTrackDynamics {
   void derivative(const StateVector& x, const StepInputs& u, WheelFriction& friction,
                   bool decide_friction, StateVector& dx, Evaluation& ev) const;
 
+  // At low speed, limits each tire deflection to what the tire's peak force can hold
+  // (docs/model.md, low-speed method). Applied after each integrator step.
+  void limit_low_speed_deflection(StateVector& x, const Evaluation& ev) const;
+
   // Anchor i relative to the CG in body axes (r_i of eq. 4).
   const Eigen::Vector3d& anchor(std::size_t wheel) const { return anchor_[wheel]; }
 
@@ -61,6 +67,8 @@ class TwinTrackDynamics {
   const TwinTrackParams& p_;
   std::array<const TireModel*, kWheelCount> tires_;
   std::array<Eigen::Vector3d, kWheelCount> anchor_;
+  PerWheel peak_slip_x_{};  // F_max / K at the static load: deflection / sigma limit
+  PerWheel peak_slip_y_{};
   PerWheel spring_Npm_{};
   PerWheel damper_Nspm_{};
   Eigen::Matrix3d inertia_inverse_;

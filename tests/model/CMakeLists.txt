@@ -4,3 +4,8 @@ hil_gtest(NAME test_twin_track
           test_twin_track_physics.cpp test_twin_track_low_speed.cpp
           test_twin_track_robustness.cpp
   LIBS hil_model)
+
+# The vehicle YAML loader (needs the PAC2002 reader of the tire work for `type: pac2002`).
+hil_gtest(NAME test_twin_track_config SOURCES test_twin_track_config.cpp LIBS hil_model yaml-cpp)
+target_include_directories(test_twin_track_config PRIVATE ${PROJECT_SOURCE_DIR}/model/src)
+target_compile_definitions(test_twin_track_config PRIVATE HIL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
