@@ -82,13 +82,35 @@ struct TwinTrackModel::Impl {
   StepInputs step_inputs;
   WheelFriction friction;
   Evaluation evaluation;
+  Evaluation step_average;  // RK4-weighted mean over the last step(dt)
 
-  void substep(const VehicleInputs& in, double h);
-  void update_outputs();
+  // One integrator step of h; its stage evaluations are added to step_average with
+  // the share `weight` (h / dt).
+  void substep(const VehicleInputs& in, double h, double weight);
+  // Outputs from the state and step_average; at_state: evaluate the state instead
+  // (reset, set_state: no step has been taken).
+  void update_outputs(bool at_state);
   void solve_static_equilibrium();
 };
 
-void TwinTrackModel::Impl::substep(const VehicleInputs& in, double h) {
+// sum += weight * e for the force-like outputs (the state-like ones are set at the end).
+void accumulate(Evaluation& sum, const Evaluation& e, double weight) {
+  for (std::size_t i = 0; i < kWheelCount; ++i) {
+    WheelOutputs& s = sum.wheel[i];
+    const WheelOutputs& w = e.wheel[i];
+    s.slip_ratio += weight * w.slip_ratio;
+    s.slip_angle_rad += weight * w.slip_angle_rad;
+    s.Fz_N += weight * w.Fz_N;
+    s.Fx_N += weight * w.Fx_N;
+    s.Fy_N += weight * w.Fy_N;
+    s.Mz_Nm += weight * w.Mz_Nm;
+    s.brake_torque_Nm += weight * w.brake_torque_Nm;
+  }
+  sum.specific_force_cg_mps2 += weight * e.specific_force_cg_mps2;
+  sum.angular_acceleration_radps2 += weight * e.angular_acceleration_radps2;
+}
+
+void TwinTrackModel::Impl::substep(const VehicleInputs& in, double h, double weight) {
   // Steering actuator: road-wheel angle limit and rate limit (hand-wheel limits / ratio).
   const auto& st = params.steering;
   for (std::size_t i = 0; i < kWheelCount; ++i) {
@@ -106,13 +128,19 @@ void TwinTrackModel::Impl::substep(const VehicleInputs& in, double h) {
   step_inputs.road_friction = road_friction;
 
   // Classic RK4; the stick-slip state is decided in the first stage and held.
+  // The force-like outputs are the same RK4-weighted means: the average over the step,
+  // as a sampled accelerometer integrates over its sample period.
   dynamics.derivative(x, step_inputs, friction, true, k1, evaluation);
+  accumulate(step_average, evaluation, weight / 6.0);
   stage = x + 0.5 * h * k1;
   dynamics.derivative(stage, step_inputs, friction, false, k2, evaluation);
+  accumulate(step_average, evaluation, weight / 3.0);
   stage = x + 0.5 * h * k2;
   dynamics.derivative(stage, step_inputs, friction, false, k3, evaluation);
+  accumulate(step_average, evaluation, weight / 3.0);
   stage = x + h * k3;
   dynamics.derivative(stage, step_inputs, friction, false, k4, evaluation);
+  accumulate(step_average, evaluation, weight / 6.0);
   x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
   dynamics.limit_low_speed_deflection(x, evaluation);
 
@@ -124,9 +152,12 @@ void TwinTrackModel::Impl::substep(const VehicleInputs& in, double h) {
   }
 }
 
-void TwinTrackModel::Impl::update_outputs() {
-  WheelFriction probe = friction;
-  dynamics.derivative(x, step_inputs, probe, true, k1, evaluation);
+void TwinTrackModel::Impl::update_outputs(bool at_state) {
+  if (at_state) {
+    WheelFriction probe = friction;
+    dynamics.derivative(x, step_inputs, probe, true, k1, evaluation);
+    step_average = evaluation;
+  }
   from_flat(x, state);
   VehicleOutputs& o = outputs;
   o.position_earth_m = state.position_earth_m;
@@ -135,10 +166,23 @@ void TwinTrackModel::Impl::update_outputs() {
   o.euler_rad = state.euler_rad;
   const Eigen::Vector3d& w = state.angular_rate_body_radps;
   const Eigen::Vector3d& p = params.imu_position_m;
-  o.imu_specific_force_mps2 = evaluation.specific_force_cg_mps2 +
-                              evaluation.angular_acceleration_radps2.cross(p) + w.cross(w.cross(p));
-  o.speed_over_ground_mps = std::hypot(k1[detail::kPosition], k1[detail::kPosition + 1]);
-  o.wheel = evaluation.wheel;
+  o.imu_specific_force_mps2 = step_average.specific_force_cg_mps2 +
+                              step_average.angular_acceleration_radps2.cross(p) +
+                              w.cross(w.cross(p));
+  // Horizontal speed: |E_T_V v| in the earth x-y plane (yaw does not change it).
+  const double phi = state.euler_rad.x(), theta = state.euler_rad.y();
+  const Eigen::Vector3d& v = state.velocity_body_mps;
+  const double v_forward =
+      std::cos(theta) * v.x() + std::sin(theta) * (std::sin(phi) * v.y() + std::cos(phi) * v.z());
+  const double v_left = std::cos(phi) * v.y() - std::sin(phi) * v.z();
+  o.speed_over_ground_mps = std::sqrt(v_forward * v_forward + v_left * v_left);
+  const PerWheel& drive = powertrain.applied_Nm();
+  for (std::size_t i = 0; i < kWheelCount; ++i) {
+    o.wheel[i] = step_average.wheel[i];
+    o.wheel[i].omega_radps = state.wheel_omega_radps[static_cast<Eigen::Index>(i)];
+    o.wheel[i].speed_mps = o.wheel[i].omega_radps * params.wheel_radius_m;
+    o.wheel[i].drive_torque_Nm = drive[i];
+  }
 }
 
 // Body height, roll and pitch at which the springs carry the vehicle at rest
@@ -209,7 +253,8 @@ StepStatus TwinTrackModel::step(const VehicleInputs& inputs, double dt_s) {
   const Powertrain saved_powertrain = m.powertrain;
   const double substeps = std::ceil(dt_s / m.params.max_substep_s * (1.0 - 1e-12));
   const double h = dt_s / substeps;
-  for (int k = 0; k < static_cast<int>(substeps); ++k) m.substep(inputs, h);
+  m.step_average = Evaluation{};
+  for (int k = 0; k < static_cast<int>(substeps); ++k) m.substep(inputs, h, 1.0 / substeps);
   if (!m.x.allFinite() || std::cos(m.x[detail::kEuler + 1]) < 1e-2) {
     m.x = saved_x;
     m.steer_applied_rad = saved_steer;
@@ -218,7 +263,7 @@ StepStatus TwinTrackModel::step(const VehicleInputs& inputs, double dt_s) {
     return StepStatus::kRejectedState;
   }
   m.outputs.time_s += dt_s;
-  m.update_outputs();
+  m.update_outputs(false);
   return StepStatus::kOk;
 }
 
@@ -241,7 +286,7 @@ void TwinTrackModel::reset(const InitialCondition& initial) {
   m.solve_static_equilibrium();
   m.rejected = 0;
   m.outputs = VehicleOutputs{};
-  m.update_outputs();
+  m.update_outputs(true);
 }
 
 void TwinTrackModel::set_road_friction(double scale) {
@@ -264,7 +309,7 @@ const TwinTrackState& TwinTrackModel::state() const { return impl_->state; }
 
 void TwinTrackModel::set_state(const TwinTrackState& state) {
   to_flat(state, impl_->x);
-  impl_->update_outputs();
+  impl_->update_outputs(true);
 }
 
 }  // namespace hil::model

@@ -200,7 +200,7 @@ void TwinTrackDynamics::derivative(const StateVector& x, const StepInputs& u,
 
   // Aerodynamic drag at the centre of pressure (eqs. 3, 4).
   const double drag_gain = 0.5 * p_.drag_coefficient * p_.air_density_kgpm3 * p_.frontal_area_m2 *
-                           std::hypot(v.x(), v.y());
+                           std::sqrt(v.x() * v.x() + v.y() * v.y());
   const Eigen::Vector3d f_aero(-drag_gain * v.x(), -drag_gain * v.y(), 0.0);
   force += f_aero;
   moment += p_.aero_centre_of_pressure_m.cross(f_aero);

@@ -9,3 +9,7 @@ hil_gtest(NAME test_twin_track
 hil_gtest(NAME test_twin_track_config SOURCES test_twin_track_config.cpp LIBS hil_model yaml-cpp)
 target_include_directories(test_twin_track_config PRIVATE ${PROJECT_SOURCE_DIR}/model/src)
 target_compile_definitions(test_twin_track_config PRIVATE HIL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+hil_benchmark(NAME bench_model SOURCES bench_model.cpp LIBS hil_model yaml-cpp)
+target_include_directories(bench_model PRIVATE ${PROJECT_SOURCE_DIR}/model/src)
+target_compile_definitions(bench_model PRIVATE HIL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
