@@ -284,7 +284,6 @@ void TwinTrackModel::reset(const InitialCondition& initial) {
   m.step_inputs.road_friction = m.road_friction;
   m.friction = WheelFriction{};
   m.solve_static_equilibrium();
-  m.rejected = 0;
   m.outputs = VehicleOutputs{};
   m.update_outputs(true);
 }

@@ -252,6 +252,34 @@ TEST(TwinTrackPhysics, LockedWheelsSlideAtTheSlidingFriction) {
   EXPECT_NEAR(decel, expected, 0.005 * expected);
 }
 
+TEST(TwinTrackPhysics, AccelerometerAtItsMountingPoint) {
+  // In a turn, the IMU 1 m ahead, 0.5 m left and 0.3 m above the CG reads the CG's
+  // specific force plus dOmega/dt x p + Omega x (Omega x p) (rigid body kinematics;
+  // dOmega/dt from the rates of two successive steps: the car slows in the turn).
+  const Eigen::Vector3d p(1.0, 0.5, 0.3);
+  Eigen::Vector3d at_cg = Eigen::Vector3d::Zero(), at_p = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rate = Eigen::Vector3d::Zero(), rate_before = Eigen::Vector3d::Zero();
+  for (bool offset : {false, true}) {
+    TwinTrackParams params = test::original_params();
+    if (offset) params.imu_position_m = p;
+    auto model = test::make_model(params, test::original_tire(), test::original_tire());
+    model->reset({12.0, 0.0});
+    VehicleInputs in;
+    in.steer_angle_rad = {0.08, 0.08, 0.0, 0.0};
+    ASSERT_TRUE(test::run(*model, in, 6.0));
+    rate_before = model->outputs().angular_rate_body_radps;
+    ASSERT_TRUE(test::run(*model, in, 1e-3));
+    (offset ? at_p : at_cg) = model->outputs().imu_specific_force_mps2;
+    rate = model->outputs().angular_rate_body_radps;
+  }
+  EXPECT_GT(rate.z(), 0.2);
+  EXPECT_GT(at_cg.y(), 2.0);  // centripetal, to the left
+  const Eigen::Vector3d rate_change = (rate - rate_before) / 1e-3;
+  const Eigen::Vector3d expected = at_cg + rate_change.cross(p) + rate.cross(rate.cross(p));
+  EXPECT_NEAR((at_p - expected).norm(), 0.0, 2e-4);
+  EXPECT_GT((at_p - at_cg).norm(), 0.05);
+}
+
 struct Trace {
   std::vector<double> yaw_rate, lateral_acceleration, roll;
 };
