@@ -48,7 +48,10 @@ void from_flat(const StateVector& x, TwinTrackState& s) {
 }
 
 void validate(const TwinTrackParams& p) {
+  // Every divisor of the equations must be positive.
   const bool ok = p.mass_kg > 0.0 && p.wheel_radius_m > 0.0 && p.wheel_inertia_kgm2 > 0.0 &&
+                  p.wheelbase_m() > 0.0 && p.spring_stiffness_front_Npm > 0.0 &&
+                  p.spring_stiffness_rear_Npm > 0.0 && p.tire_transient.fade_speed_mps > 0.0 &&
                   p.tire_transient.relaxation_length_x_m > 0.0 &&
                   p.tire_transient.relaxation_length_y_m > 0.0 && p.max_substep_s > 0.0 &&
                   p.max_step_s >= p.max_substep_s && std::fabs(p.inertia_kgm2.determinant()) > 0.0;
@@ -117,9 +120,12 @@ void TwinTrackModel::Impl::substep(const VehicleInputs& in, double h, double wei
     const double target = std::clamp(in.steer_angle_rad[i], -st.max_road_wheel_angle_rad,
                                      st.max_road_wheel_angle_rad);
     const double max_change = st.max_road_wheel_rate_radps * h;
-    steer_applied_rad[i] += std::clamp(target - steer_applied_rad[i], -max_change, max_change);
-    step_inputs.cos_steer[i] = std::cos(steer_applied_rad[i]);
-    step_inputs.sin_steer[i] = std::sin(steer_applied_rad[i]);
+    const double change = std::clamp(target - steer_applied_rad[i], -max_change, max_change);
+    if (change != 0.0) {
+      steer_applied_rad[i] += change;
+      step_inputs.cos_steer[i] = std::cos(steer_applied_rad[i]);
+      step_inputs.sin_steer[i] = std::sin(steer_applied_rad[i]);
+    }
   }
   PerWheel omega{};
   for (std::size_t i = 0; i < kWheelCount; ++i) omega[i] = x[detail::kWheelOmega + int(i)];
@@ -250,6 +256,7 @@ StepStatus TwinTrackModel::step(const VehicleInputs& inputs, double dt_s) {
   }
   const StateVector saved_x = m.x;
   const PerWheel saved_steer = m.steer_applied_rad;
+  const StepInputs saved_step_inputs = m.step_inputs;
   const Powertrain saved_powertrain = m.powertrain;
   const double substeps = std::ceil(dt_s / m.params.max_substep_s * (1.0 - 1e-12));
   const double h = dt_s / substeps;
@@ -258,6 +265,7 @@ StepStatus TwinTrackModel::step(const VehicleInputs& inputs, double dt_s) {
   if (!m.x.allFinite() || std::cos(m.x[detail::kEuler + 1]) < 1e-2) {
     m.x = saved_x;
     m.steer_applied_rad = saved_steer;
+    m.step_inputs = saved_step_inputs;
     m.powertrain = saved_powertrain;
     ++m.rejected;
     return StepStatus::kRejectedState;
