@@ -2,7 +2,7 @@
 hil_gtest(NAME test_twin_track
   SOURCES test_support.cpp test_simplified_pacejka.cpp test_powertrain.cpp
           test_twin_track_physics.cpp test_twin_track_low_speed.cpp
-          test_twin_track_robustness.cpp
+          test_twin_track_robustness.cpp allocation_counter.cpp
   LIBS hil_model)
 
 # The vehicle YAML loader (needs the PAC2002 reader of the tire work for `type: pac2002`).

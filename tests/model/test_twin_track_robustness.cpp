@@ -1,40 +1,12 @@
 // Bad input, sub-stepping of long steps, no heap allocation in step().
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
-#include <new>
 
+#include "allocation_counter.hpp"
 #include "test_support.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// Every allocation in this test binary is counted.
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, std::align_val_t align) {
-  ++g_allocations;
-  const std::size_t a = static_cast<std::size_t>(align);
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size, std::align_val_t align) { return operator new(size, align); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace hil::model {
 namespace {
@@ -45,7 +17,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 TEST(TwinTrackRobustness, NoHeapAllocationInStep) {
   auto model = test::make_original_model();
   VehicleInputs in;
-  const long before = g_allocations.load();
+  const long before = test::allocation_count();
   for (int k = 0; k < 10000; ++k) {
     const double t = k * 1e-3;
     in.steer_angle_rad = {0.05 * std::sin(t), 0.05 * std::sin(t), 0, 0};
@@ -56,7 +28,7 @@ TEST(TwinTrackRobustness, NoHeapAllocationInStep) {
     model->step(in, dt);
     if (k % 2500 == 0) model->step(VehicleInputs{{kNaN, 0, 0, 0}, {}, {}}, 1e-3);
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(test::allocation_count() - before, 0);
   EXPECT_GT(model->outputs().time_s, 9.0);
 }
 
