@@ -1,0 +1,125 @@
+// The hil-tire tool, run as a user would: CSV header, values from the equations,
+// exit statuses, the plot.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tire_test_support.hpp"
+
+namespace hil::model::test {
+namespace {
+
+struct ToolRun {
+  int status = -1;
+  std::string out;  // stdout and stderr
+};
+
+ToolRun run(const std::string& arguments) {
+  ToolRun r;
+  const std::string command = std::string(HIL_TIRE_EXE) + " " + arguments + " 2>&1";
+  std::FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
+  const int status = pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+std::vector<double> fields(const std::string& line) {
+  std::vector<double> out;
+  std::istringstream in(line);
+  for (std::string f; std::getline(in, f, ',');) out.push_back(std::stod(f));
+  return out;
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(HilTireCli, PrintsTheCsvHeaderAndValuesFromTheEquations) {
+  const std::string tir = write_temp("cli_minimal.tir", minimal_tir_text());
+  const ToolRun r =
+      run("-q --tir " + tir + " --fz 5000 --kappa 0,0.05 --alpha-deg 0,2.8647889756541");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto rows = lines(r.out);
+  ASSERT_EQ(rows.size(), 5u) << r.out;
+  EXPECT_EQ(rows[0], "Fz,kappa,alpha_deg,gamma_deg,Vx,Fx,Fy,Mz,Mx,My");
+  const auto free_rolling = fields(rows[1]);
+  ASSERT_EQ(free_rolling.size(), 10u);
+  EXPECT_EQ(free_rolling[5], 0.0);  // no PHX/PVX shifts: no Fx without slip
+  // Worked by hand in test_pac2002_hand.cpp (point 1).
+  EXPECT_NEAR(fields(rows[2])[5], 3777.545215, 1e-5);
+  // alpha = 0.05 rad ISO-W, i.e. the wheel moves to the left: restoring Fy < 0.
+  EXPECT_LT(fields(rows[3])[6], -1000.0);
+}
+
+TEST(HilTireCli, SweepsAreCartesianProducts) {
+  const ToolRun r = run("-q --tir " + rimac_tir().string() +
+                        " --fz 3000,5000 --kappa -0.1:0.1:5 --alpha-deg 0,1,2");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(lines(r.out).size(), 1u + 2 * 5 * 3);
+}
+
+TEST(HilTireCli, VehicleTireThroughTheTireFactory) {
+  const ToolRun r =
+      run("--vehicle " + (source_dir() / "config/vehicles/ctu_twintrack.yaml").string() +
+          " --fz 4000 --kappa 0");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto rows = lines(r.out);
+  ASSERT_EQ(rows.size(), 2u) << r.out;
+  EXPECT_EQ(fields(rows[1])[5], 0.0);  // simplified Pacejka: D sin(C atan(0)) = 0
+}
+
+TEST(HilTireCli, BadFileNamesFileLineAndKey) {
+  std::string text = minimal_tir_text();
+  text.replace(text.find("PCX1 = 1.5"), 10, "PCX1 = 1,5");
+  const std::string tir = write_temp("cli_bad.tir", text);
+  const ToolRun r = run("--tir " + tir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("cli_bad.tir:19: key 'PCX1': expected a number"), std::string::npos)
+      << r.out;
+}
+
+TEST(HilTireCli, BadCommandLineIsStatusTwo) {
+  EXPECT_EQ(run("--tir " + rimac_tir().string() + " --kappa 0:1").status, 2);
+  EXPECT_EQ(run("--kappa 0").status, 2);  // no tire given
+  EXPECT_EQ(run("--tir " + rimac_tir().string() + " --vehicle x.yaml").status, 2);
+  const ToolRun help = run("--help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("CONVENTIONS"), std::string::npos);
+  EXPECT_NE(help.out.find("EXIT STATUS"), std::string::npos);
+}
+
+TEST(HilTireCli, PlotWritesAPng) {
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "python3-matplotlib not installed";
+  }
+  const std::string png = ::testing::TempDir() + "cli_rimac.png";
+  std::remove(png.c_str());
+  const ToolRun r = run("-q --tir " + rimac_tir().string() + " --plot " + png);
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream in(png, std::ios::binary);
+  char signature[8] = {};
+  in.read(signature, 8);
+  EXPECT_EQ(std::string(signature + 1, 3), "PNG");
+}
+
+}  // namespace
+}  // namespace hil::model::test
