@@ -229,7 +229,9 @@ Pac2002Details Pac2002Tire::compute(const TireInput& in, bool with_pure_moment) 
   // Combined slip: Fy weighted by kappa, plus the kappa-induced side force.
   const double DVyk =
       mu_y * Fz * (p.RVY1 + p.RVY2 * dfz + p.RVY3 * gamma) * cos_atan(p.RVY4 * alpha_star);
-  const double SVyk = DVyk * std::sin(p.RVY5 * std::atan(p.RVY6 * kappa)) * p.LVYKA;
+  // Most files have no kappa-induced side force (RVY1..3 = 0): skip its trigonometry.
+  const double SVyk =
+      DVyk == 0.0 ? 0.0 : DVyk * std::sin(p.RVY5 * std::atan(p.RVY6 * kappa)) * p.LVYKA;
   const double SHyk = p.RHY1 + p.RHY2 * dfz;
   const double Eyk = curvature(p.REY1 + p.REY2 * dfz);
   const double Cyk = p.RCY1;

@@ -209,6 +209,11 @@ constexpr std::array<std::string_view, 14> kReadSections = {"UNITS",
                                                             "INCLINATION_ANGLE_RANGE",
                                                             "VERTICAL_FORCE_RANGE"};
 
+// PROPERTY_FILE_FORMAT values of files that hold an MF 5.2 coefficient set ('USER' is
+// the TNO/MFeval layout, whose FITTYP says which Magic Formula it is).
+constexpr std::array<std::string_view, 5> kMagicFormula52Formats = {"PAC2002", "USER", "MF_05",
+                                                                    "MF-TYRE", "MFTYRE"};
+
 template <std::size_t N>
 bool contains(const std::array<std::string_view, N>& list, std::string_view s) {
   return std::find(list.begin(), list.end(), s) != list.end();
@@ -374,7 +379,14 @@ void Parser::assign(const std::string& key, const Value& value, int line) {
   if (key == "PROPERTY_FILE_FORMAT" || key == "TYRESIDE" || key == "FILE_TYPE" ||
       key == "FILE_FORMAT" || key == "FUNCTION_NAME" || key == "CONTACT_MODEL") {
     if (!value.is_string) fail(line, key, "expected a quoted string");
-    if (key == "PROPERTY_FILE_FORMAT") property_file_format_ = upper(value.text);
+    if (key == "PROPERTY_FILE_FORMAT") {
+      property_file_format_ = upper(value.text);
+      if (!contains(kMagicFormula52Formats, property_file_format_)) {
+        fail(line, key,
+             "'" + value.text + "' is not a PAC2002 / MF-Tyre 5.2 file (expected 'PAC2002', " +
+                 "'USER' with FITTYP 6, or 'MF_05')");
+      }
+    }
     return;
   }
   const double number = number_of(key, value, line);

@@ -181,6 +181,9 @@ TEST(TirFile, UnusableCoefficientsAreRejectedWithTheirLine) {
                 .rfind("bad.tir:11: key 'USE_MODE': ", 0),
             0u);
   EXPECT_EQ(error_of("PCX1 = 1\n"), "bad.tir:1: 'PCX1 = 1' before the first [SECTION]");
+  EXPECT_EQ(error_of(replace(good, "FITTYP = 6", "PROPERTY_FILE_FORMAT = 'PAC89'"))
+                .rfind("bad.tir:10: key 'PROPERTY_FILE_FORMAT': 'PAC89' is not a PAC2002", 0),
+            0u);
 }
 
 TEST(TirFile, MissingFileIsAConfigError) {
