@@ -198,6 +198,22 @@ TEST(Pac2002LowSpeed, LateralForceFadesBelowVxlowLongitudinalDoesNot) {
   EXPECT_EQ(stand.Fx_N, fast.Fx_N);  // the wheel can pull away from standstill
 }
 
+// Rolling backwards, the side force still opposes the sliding velocity (TireInput's
+// slip angle is measured against |Vx|), the pneumatic trail lies on the other side of
+// the contact centre, and rolling resistance opposes the reversed rotation.
+TEST(Pac2002Reversing, SideForceKeepsItsSignTrailAndRollingResistanceFlip) {
+  const Pac2002Tire tire(symmetric_rimac());
+  for (double alpha : {0.02, 0.1}) {
+    const TireForces forwards = tire.evaluate(at(4100.0, 0.0, alpha, 0.0, 15.0));
+    const TireForces backwards = tire.evaluate(at(4100.0, 0.0, alpha, 0.0, -15.0));
+    EXPECT_EQ(backwards.Fy_N, forwards.Fy_N);
+    EXPECT_GT(backwards.Fy_N, 0.0);
+    EXPECT_NEAR(backwards.Mz_Nm, -forwards.Mz_Nm, 1e-9 * std::abs(forwards.Mz_Nm));
+    EXPECT_GT(backwards.My_Nm, 0.0);
+    EXPECT_NEAR(backwards.My_Nm, -forwards.My_Nm, 1e-12);
+  }
+}
+
 TEST(Pac2002RoadFriction, ScalesThePeakForces) {
   const Pac2002Tire tire(rimac());
   double peak_dry = 0.0, peak_wet = 0.0;
