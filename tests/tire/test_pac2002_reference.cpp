@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <ostream>
 
 #include "tire_test_support.hpp"
 
@@ -89,6 +90,11 @@ Pure reference(const Pac2002Parameters& q, double Fz, double kappa, double alpha
 struct Point {
   double Fz, kappa, alpha_iso, gamma;
 };
+
+std::ostream& operator<<(std::ostream& os, const Point& p) {
+  return os << "Fz=" << p.Fz << " kappa=" << p.kappa << " alpha_iso=" << p.alpha_iso
+            << " gamma=" << p.gamma;
+}
 
 class Pac2002Reference : public ::testing::TestWithParam<Point> {
  protected:
