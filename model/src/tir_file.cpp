@@ -10,6 +10,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <system_error>
 
 #include "hil/model/config_error.hpp"
 #include "hil/model/pac2002.hpp"
@@ -537,6 +538,10 @@ TirFile parse_tir_text(std::string_view text, const std::string& file_name) {
 }
 
 TirFile read_tir_file(const std::filesystem::path& tir_file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(tir_file, ec)) {
+    throw ConfigError(tir_file.string() + ": not a readable tire property file");
+  }
   std::ifstream in(tir_file, std::ios::binary);
   if (!in) throw ConfigError(tir_file.string() + ": cannot open the tire property file");
   std::ostringstream text;

@@ -189,6 +189,7 @@ TEST(TirFile, UnusableCoefficientsAreRejectedWithTheirLine) {
 TEST(TirFile, MissingFileIsAConfigError) {
   EXPECT_THROW(read_tir_file(source_dir() / "tests/data/tires/no_such.tir"), ConfigError);
   EXPECT_THROW(load_tir_file(source_dir() / "tests/data/tires/no_such.tir"), ConfigError);
+  EXPECT_THROW(read_tir_file(source_dir() / "tests/data/tires"), ConfigError);  // a directory
 }
 
 TEST(TirFile, ReadingFromDiskEqualsParsingTheText) {
