@@ -113,7 +113,7 @@ std::vector<double> loads(const Options& o, const hil::tools::LoadedTire& tire, 
   if (!o.fz.empty()) return list_or_throw("--fz", o.fz);
   if (!tire.nominal_load_N) {
     if (for_plot) return {2000.0, 4000.0, 6000.0};
-    throw CLI::ValidationError("--fz", "needed with --vehicle (the tire has no FNOMIN)");
+    throw CLI::ValidationError("--fz", "needed for a simplified tire (it has no FNOMIN)");
   }
   const double Fz0 = *tire.nominal_load_N;
   if (for_plot) return {0.5 * Fz0, Fz0, 1.5 * Fz0};
@@ -219,7 +219,7 @@ int main(int argc, char** argv) {
                  "with --vehicle: the tire mapping to use (default tire; e.g. tire_rear)")
       ->needs(vehicle)
       ->type_name("KEY");
-  app.add_option("--fz", o.fz, "vertical loads [N] (default: the file's FNOMIN)")
+  app.add_option("--fz", o.fz, "vertical loads [N] (default: FNOMIN of a PAC2002 tire)")
       ->type_name("LIST");
   app.add_option("--kappa", o.kappa, "longitudinal slip ratios [-] (default 0)")->type_name("LIST");
   app.add_option("--alpha-deg", o.alpha_deg, "slip angles, ISO-W sign [deg] (default 0)")

@@ -33,6 +33,9 @@ LoadedTire load_vehicle_tire(const std::string& vehicle_yaml, const std::string&
   }
   LoadedTire tire;
   tire.model = model::load_tire_model(node, vehicle_yaml);
+  if (const auto* pac2002 = dynamic_cast<const model::Pac2002Tire*>(tire.model.get())) {
+    tire.nominal_load_N = pac2002->parameters().FNOMIN;
+  }
   return tire;
 }
 
