@@ -87,6 +87,20 @@ TEST(HilTireCli, VehicleTireThroughTheTireFactory) {
   EXPECT_EQ(fields(rows[1])[5], 0.0);  // simplified Pacejka: D sin(C atan(0)) = 0
 }
 
+TEST(HilTireCli, VehiclePac2002TireIsTheSameAsItsTirFile) {
+  const std::string yaml = write_temp(
+      "cli_vehicle.yaml", "tire:\n  type: pac2002\n  file: " + rimac_tir().string() + "\n");
+  const std::string point = " --kappa 0.05 --alpha-deg -3 --gamma-deg 1";
+  const ToolRun via_vehicle = run("-q --vehicle " + yaml + point);
+  const ToolRun via_tir = run("-q --tir " + rimac_tir().string() + point);
+  ASSERT_EQ(via_vehicle.status, 0) << via_vehicle.out;
+  ASSERT_EQ(via_tir.status, 0) << via_tir.out;
+  const auto vehicle_rows = lines(via_vehicle.out);
+  ASSERT_FALSE(vehicle_rows.empty());
+  EXPECT_EQ(vehicle_rows.back(), lines(via_tir.out).back());
+  EXPECT_EQ(fields(vehicle_rows.back())[0], 4100.0);  // FNOMIN is the default load
+}
+
 TEST(HilTireCli, BadFileNamesFileLineAndKey) {
   std::string text = minimal_tir_text();
   text.replace(text.find("PCX1 = 1.5"), 10, "PCX1 = 1,5");
