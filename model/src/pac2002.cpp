@@ -285,6 +285,11 @@ Pac2002Details Pac2002Tire::compute(const TireInput& in, bool with_pure_moment) 
   d.forces.Mz_Nm = Mz * fade * c.low_load;
   d.forces.Mx_Nm = Mx * c.low_load;
   d.forces.My_Nm = My * c.low_load;
+  // Finite input and a validated file give finite forces; only absurd coefficients or
+  // an input far outside any limit (e.g. PKX3 = 1e6, or Fz = 1e300 without FZMAX) can
+  // overflow. The answer is then the same as for non-finite input: zero forces.
+  const TireForces& f = d.forces;
+  if (!std::isfinite(f.Fx_N + f.Fy_N + f.Mz_Nm + f.Mx_Nm + f.My_Nm)) d.forces = TireForces{};
   return d;
 }
 

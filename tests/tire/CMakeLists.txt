@@ -1,7 +1,7 @@
 # PAC2002 tire model, .tir reader and the hil-tire tool.
 hil_gtest(NAME test_tire
   SOURCES test_pac2002_hand.cpp test_pac2002_reference.cpp test_pac2002_properties.cpp
-          test_tir_file.cpp
+          test_tir_file.cpp allocation_counter.cpp
   LIBS hil_model)
 target_compile_definitions(test_tire PRIVATE HIL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -12,3 +12,23 @@ hil_gtest(NAME test_hil_tire_cli SOURCES test_hil_tire_cli.cpp LIBS hil_model)
 target_compile_definitions(test_hil_tire_cli PRIVATE HIL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      HIL_TIRE_EXE="$<TARGET_FILE:hil-tire>")
 add_dependencies(test_hil_tire_cli hil-tire)
+
+# Fuzzing the .tir reader (clang, HIL_FUZZ=ON). The reader and the model are compiled
+# into the target so that libFuzzer's coverage sees them; the sample files seed the
+# corpus (copied: libFuzzer writes new inputs into it).
+if(HIL_FUZZ)
+  add_executable(fuzz_tir_file fuzz_tir_file.cpp ${PROJECT_SOURCE_DIR}/model/src/tir_file.cpp
+                               ${PROJECT_SOURCE_DIR}/model/src/pac2002.cpp)
+  target_include_directories(fuzz_tir_file PRIVATE ${PROJECT_SOURCE_DIR}/model/include)
+  target_compile_options(fuzz_tir_file PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_tir_file PRIVATE -fsanitize=fuzzer,address,undefined)
+  hil_warnings(fuzz_tir_file)
+  add_dependencies(fuzz fuzz_tir_file)
+  file(GLOB HIL_TIR_SEEDS ${PROJECT_SOURCE_DIR}/tests/data/tires/*.tir
+       ${PROJECT_SOURCE_DIR}/config/tires/*.tir)
+  file(COPY ${HIL_TIR_SEEDS} DESTINATION ${CMAKE_CURRENT_BINARY_DIR}/fuzz_tir_corpus)
+  add_test(NAME fuzz_tir_file
+           COMMAND fuzz_tir_file -max_total_time=60 -rss_limit_mb=2048 -max_len=20000
+                   ${CMAKE_CURRENT_BINARY_DIR}/fuzz_tir_corpus)
+  set_tests_properties(fuzz_tir_file PROPERTIES LABELS fuzz)
+endif()

@@ -3,26 +3,11 @@
 // low-speed fading, road friction, bad input, and no allocation in evaluate().
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
-#include <new>
 
+#include "allocation_counter.hpp"
 #include "tire_test_support.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_counting.load()) g_allocations.fetch_add(1);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace hil::model::test {
 namespace {
@@ -257,18 +242,27 @@ TEST(Pac2002BadInput, NonFiniteInputGivesZeroForces) {
   EXPECT_EQ(tire.longitudinal_stiffness_N(nan), 0.0);
 }
 
+TEST(Pac2002BadInput, OverflowFromAbsurdCoefficientsGivesZeroForcesNotInfinity) {
+  Pac2002Parameters p = rimac();
+  p.PKX3 = 1e6;  // exp(PKX3 dfz) overflows away from FNOMIN
+  p.FZMAX = Pac2002Parameters::kNoLimit;
+  const Pac2002Tire tire(p);
+  const TireForces f = tire.evaluate(at(8000.0, 0.1, 0.05));
+  EXPECT_EQ(f.Fx_N, 0.0);
+  EXPECT_EQ(f.Fy_N, 0.0);
+  EXPECT_TRUE(std::isfinite(tire.evaluate(at(p.FNOMIN, 0.1, 0.05)).Fx_N));
+}
+
 TEST(Pac2002Realtime, EvaluateDoesNotAllocate) {
   const Pac2002Tire tire(rimac());
   double sum = 0.0;
-  g_allocations = 0;
-  g_counting = true;
+  start_counting_allocations();
   for (int i = 0; i < 10000; ++i) {
     const TireForces f =
         tire.evaluate(at(3000.0 + i * 0.3, -0.2 + i * 4e-5, 0.1 - i * 2e-5, 0.01, 0.2 + i * 1e-3));
     sum += f.Fx_N + f.Fy_N + f.Mz_Nm;
   }
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(stop_counting_allocations(), 0);
   EXPECT_TRUE(std::isfinite(sum));
 }
 
