@@ -156,6 +156,12 @@ int plot(const Options& o, const hil::tools::LoadedTire& tire) {
     return kExitPlot;
   }
   std::FILE* csv = fdopen(fd, "w");
+  if (csv == nullptr) {
+    close(fd);
+    std::remove(csv_name);
+    std::cerr << "hil-tire: cannot open the temporary file " << csv_name << '\n';
+    return kExitPlot;
+  }
   hil::tools::write_characteristic_curves(csv, *tire.model, settings);
   const bool written = std::fflush(csv) == 0 && !std::ferror(csv);
   std::fclose(csv);
