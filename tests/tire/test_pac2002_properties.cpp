@@ -3,26 +3,11 @@
 // low-speed fading, road friction, bad input, and no allocation in evaluate().
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
-#include <new>
 
+#include "allocation_counter.hpp"
 #include "tire_test_support.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_counting.load()) g_allocations.fetch_add(1);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace hil::model::test {
 namespace {
@@ -198,6 +183,22 @@ TEST(Pac2002LowSpeed, LateralForceFadesBelowVxlowLongitudinalDoesNot) {
   EXPECT_EQ(stand.Fx_N, fast.Fx_N);  // the wheel can pull away from standstill
 }
 
+// Rolling backwards, the side force still opposes the sliding velocity (TireInput's
+// slip angle is measured against |Vx|), the pneumatic trail lies on the other side of
+// the contact centre, and rolling resistance opposes the reversed rotation.
+TEST(Pac2002Reversing, SideForceKeepsItsSignTrailAndRollingResistanceFlip) {
+  const Pac2002Tire tire(symmetric_rimac());
+  for (double alpha : {0.02, 0.1}) {
+    const TireForces forwards = tire.evaluate(at(4100.0, 0.0, alpha, 0.0, 15.0));
+    const TireForces backwards = tire.evaluate(at(4100.0, 0.0, alpha, 0.0, -15.0));
+    EXPECT_EQ(backwards.Fy_N, forwards.Fy_N);
+    EXPECT_GT(backwards.Fy_N, 0.0);
+    EXPECT_NEAR(backwards.Mz_Nm, -forwards.Mz_Nm, 1e-9 * std::abs(forwards.Mz_Nm));
+    EXPECT_GT(backwards.My_Nm, 0.0);
+    EXPECT_NEAR(backwards.My_Nm, -forwards.My_Nm, 1e-12);
+  }
+}
+
 TEST(Pac2002RoadFriction, ScalesThePeakForces) {
   const Pac2002Tire tire(rimac());
   double peak_dry = 0.0, peak_wet = 0.0;
@@ -241,18 +242,27 @@ TEST(Pac2002BadInput, NonFiniteInputGivesZeroForces) {
   EXPECT_EQ(tire.longitudinal_stiffness_N(nan), 0.0);
 }
 
+TEST(Pac2002BadInput, OverflowFromAbsurdCoefficientsGivesZeroForcesNotInfinity) {
+  Pac2002Parameters p = rimac();
+  p.PKX3 = 1e6;  // exp(PKX3 dfz) overflows away from FNOMIN
+  p.FZMAX = Pac2002Parameters::kNoLimit;
+  const Pac2002Tire tire(p);
+  const TireForces f = tire.evaluate(at(8000.0, 0.1, 0.05));
+  EXPECT_EQ(f.Fx_N, 0.0);
+  EXPECT_EQ(f.Fy_N, 0.0);
+  EXPECT_TRUE(std::isfinite(tire.evaluate(at(p.FNOMIN, 0.1, 0.05)).Fx_N));
+}
+
 TEST(Pac2002Realtime, EvaluateDoesNotAllocate) {
   const Pac2002Tire tire(rimac());
   double sum = 0.0;
-  g_allocations = 0;
-  g_counting = true;
+  start_counting_allocations();
   for (int i = 0; i < 10000; ++i) {
     const TireForces f =
         tire.evaluate(at(3000.0 + i * 0.3, -0.2 + i * 4e-5, 0.1 - i * 2e-5, 0.01, 0.2 + i * 1e-3));
     sum += f.Fx_N + f.Fy_N + f.Mz_Nm;
   }
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(stop_counting_allocations(), 0);
   EXPECT_TRUE(std::isfinite(sum));
 }
 
