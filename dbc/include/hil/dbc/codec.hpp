@@ -14,15 +14,25 @@
 namespace hil::dbc {
 
 struct DecodeResult {
-  std::size_t decoded = 0;   // signals written to phys (valid[i] = 1)
-  std::size_t missing = 0;   // signals not wholly inside a short frame (valid[i] = 0)
+  std::size_t decoded = 0;  // signals written to phys (valid[i] = 1)
+  std::size_t missing = 0;  // signals not wholly inside a short frame (valid[i] = 0)
   // Signals whose multiplexor selects another variant are neither: valid[i] = 0.
 };
 
 struct EncodeResult {
   std::size_t saturated = 0;  // values clamped to [min, max] or to the raw range
-  std::size_t non_finite = 0; // NaN/inf inputs: encoded as the signal's start value (or 0), counted
+  std::size_t non_finite =
+      0;                      // NaN/inf inputs: encoded as the signal's start value (or 0), counted
+  bool short_buffer = false;  // data or phys too short: nothing was written
 };
+
+// Two's complement value of the low `bits` bits of raw (bits 1..64).
+constexpr std::int64_t sign_extend(std::uint64_t raw, std::uint32_t bits) {
+  if (bits >= 64) return static_cast<std::int64_t>(raw);
+  const std::uint64_t sign = std::uint64_t{1} << (bits - 1);
+  const std::uint64_t value = raw & ((sign << 1) - 1);
+  return static_cast<std::int64_t>((value ^ sign) - sign);
+}
 
 class MessageCodec {
  public:
@@ -36,22 +46,30 @@ class MessageCodec {
   std::optional<std::size_t> signal_index(std::string_view name) const;
 
   // data: the received payload (its size is the received length). phys and valid
-  // must have signal_count() elements.
+  // must have signal_count() elements (if shorter, nothing is decoded).
   DecodeResult decode(std::span<const std::uint8_t> data, std::span<double> phys,
                       std::span<std::uint8_t> valid) const noexcept;
-  // Raw (integer) value of one signal, for counters, checksums and value tables.
+  // Raw (integer) value of one signal, for counters, checksums and value tables:
+  // the signal's bits, not sign-extended (see sign_extend). 0 if the signal is
+  // not wholly inside data.
   std::uint64_t decode_raw(std::span<const std::uint8_t> data, std::size_t signal) const noexcept;
+  // The physical value of a raw value of one signal (phys = raw * factor + offset).
+  double raw_to_phys(std::uint64_t raw, std::size_t signal) const noexcept;
 
   // Writes message().length bytes into data (which must be at least that long).
   // phys must have signal_count() elements; signals inactive under the chosen
   // multiplexor value are not written. Rounds half to even; saturates, never wraps.
   EncodeResult encode(std::span<const double> phys, std::span<std::uint8_t> data) const noexcept;
-  void encode_raw(std::uint64_t raw, std::size_t signal, std::span<std::uint8_t> data) const noexcept;
+  // Writes the low bits of raw into the signal's bits (nothing if data is too short).
+  void encode_raw(std::uint64_t raw, std::size_t signal,
+                  std::span<std::uint8_t> data) const noexcept;
+
+  struct SignalPlan;  // defined by the implementation
 
  private:
-  struct SignalPlan;  // defined by the implementation
   const Message* message_;
   std::vector<SignalPlan> plans_;
+  std::vector<std::uint32_t> encode_order_;  // multiplexors before the signals they select
 };
 
 }  // namespace hil::dbc

@@ -1,5 +1,6 @@
 #pragma once
 // A parsed DBC file: nodes, messages, signals, value tables, attributes.
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -31,16 +32,17 @@ struct MuxRange {
   std::uint64_t high = 0;
 };
 struct Multiplexing {
-  bool is_multiplexor = false;              // M, or mNM for a cascaded one
-  bool is_multiplexed = false;              // mN
-  std::string multiplexor;                  // name of the switch this signal depends on
-  std::vector<MuxRange> ranges;             // switch values selecting this signal
+  bool is_multiplexor = false;   // M, or mNM for a cascaded one
+  bool is_multiplexed = false;   // mN
+  std::string multiplexor;       // name of the switch this signal depends on
+  std::vector<MuxRange> ranges;  // switch values selecting this signal
 };
 
 struct Signal {
   std::string name;
-  std::uint32_t start_bit = 0;  // as written in the DBC (Motorola: MSB position in sawtooth numbering)
-  std::uint32_t length = 0;     // bits
+  std::uint32_t start_bit =
+      0;                     // as written in the DBC (Motorola: MSB position in sawtooth numbering)
+  std::uint32_t length = 0;  // bits
   ByteOrder byte_order = ByteOrder::kIntel;
   ValueType value_type = ValueType::kUnsigned;
   double factor = 1.0;
@@ -52,9 +54,12 @@ struct Signal {
   Multiplexing mux;
   std::vector<ValueDescription> values;  // VAL_
   std::string comment;
-  Attributes attributes;                 // BA_ ... SG_
-  std::optional<double> start_value_raw; // GenSigStartValue (raw)
-  int line = 0;                          // where it was declared, for messages to the user
+  Attributes attributes;                  // BA_ ... SG_
+  std::optional<double> start_value_raw;  // GenSigStartValue (raw)
+  int line = 0;                           // where it was declared, for messages to the user
+
+  // VAL_ text of a raw value (sign-extended for signed signals), empty if none.
+  std::string_view value_text(std::int64_t raw) const;
 };
 
 struct Message {
@@ -66,7 +71,7 @@ struct Message {
   std::string transmitter;
   std::vector<std::string> extra_transmitters;  // BO_TX_BU_
   std::vector<Signal> signals;
-  std::optional<std::uint32_t> cycle_time_ms;   // GenMsgCycleTime
+  std::optional<std::uint32_t> cycle_time_ms;  // GenMsgCycleTime
   std::string comment;
   Attributes attributes;
   int line = 0;
@@ -76,6 +81,7 @@ struct Message {
 
 struct Database {
   std::string version;
+  std::string comment;  // CM_ "..." without an object
   std::vector<std::string> nodes;
   std::vector<Message> messages;
   std::map<std::string, std::vector<ValueDescription>, std::less<>> value_tables;
@@ -85,6 +91,12 @@ struct Database {
   const Message* find(std::uint32_t id, bool extended) const;
   const Message* find(std::string_view message_name) const;
 };
+
+// Resource limits: a file beyond them fails with a ParseError instead of
+// exhausting memory. No real DBC file comes close.
+inline constexpr std::size_t kMaxFileBytes = 256u << 20;
+inline constexpr std::size_t kMaxMessages = 1u << 16;
+inline constexpr std::size_t kMaxSignals = 1u << 18;  // over all messages
 
 // what() reads "file:line:column: expected X, found Y".
 class ParseError : public std::runtime_error {

@@ -1,0 +1,319 @@
+#include "hil/dbc/codec.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <limits>
+
+#include "bit_layout.hpp"
+
+namespace hil::dbc {
+
+struct MessageCodec::SignalPlan {
+  std::array<detail::BitStep, 9> steps{};
+  std::uint8_t step_count = 0;
+  std::uint8_t length = 0;
+  ValueType type = ValueType::kUnsigned;
+  bool clamp_phys = false;  // [min, max] given (not both 0)
+  std::uint32_t end_byte = 0;
+  double factor = 1.0;
+  double offset = 0.0;
+  double minimum = 0.0;
+  double maximum = 0.0;
+  std::uint64_t raw_mask = 0;
+  std::int32_t mux_parent = -1;  // index of the multiplexor selecting this signal
+  const MuxRange* ranges = nullptr;
+  std::size_t range_count = 0;
+  bool has_start_raw = false;
+  std::uint64_t start_raw = 0;
+};
+
+namespace {
+
+using Plan = MessageCodec::SignalPlan;
+
+std::uint64_t extract(const Plan& p, const std::uint8_t* data) noexcept {
+  std::uint64_t raw = 0;
+  for (std::uint8_t i = 0; i < p.step_count; ++i) {
+    const detail::BitStep& s = p.steps[i];
+    raw |= static_cast<std::uint64_t>((data[s.byte] >> s.shift) & s.mask) << s.value_shift;
+  }
+  return raw;
+}
+
+void insert(const Plan& p, std::uint64_t raw, std::uint8_t* data) noexcept {
+  for (std::uint8_t i = 0; i < p.step_count; ++i) {
+    const detail::BitStep& s = p.steps[i];
+    const auto bits = static_cast<std::uint8_t>((raw >> s.value_shift) & s.mask);
+    const auto mask = static_cast<std::uint8_t>(s.mask << s.shift);
+    data[s.byte] = static_cast<std::uint8_t>((data[s.byte] & ~mask) | (bits << s.shift));
+  }
+}
+
+double to_phys(const Plan& p, std::uint64_t raw) noexcept {
+  double value = 0.0;
+  switch (p.type) {
+    case ValueType::kUnsigned:
+      value = static_cast<double>(raw);
+      break;
+    case ValueType::kSigned:
+      value = static_cast<double>(sign_extend(raw, p.length));
+      break;
+    case ValueType::kFloat32:
+      value = static_cast<double>(std::bit_cast<float>(static_cast<std::uint32_t>(raw)));
+      break;
+    case ValueType::kFloat64:
+      value = std::bit_cast<double>(raw);
+      break;
+  }
+  return value * p.factor + p.offset;
+}
+
+bool in_ranges(const Plan& p, std::uint64_t raw) noexcept {
+  for (std::size_t i = 0; i < p.range_count; ++i) {
+    if (raw >= p.ranges[i].low && raw <= p.ranges[i].high) return true;
+  }
+  return false;
+}
+
+// Rounds half to even independently of the thread's floating-point rounding mode.
+double round_half_even(double x) noexcept {
+  const double floor = std::floor(x);
+  const double fraction = x - floor;  // exact
+  if (fraction < 0.5) return floor;
+  if (fraction > 0.5) return floor + 1.0;
+  return std::fmod(floor, 2.0) == 0.0 ? floor : floor + 1.0;
+}
+
+// Integer raw value of a scaled value, saturated to the signal's bit range.
+std::uint64_t to_integer_raw(const Plan& p, double scaled, bool& saturated) noexcept {
+  const double r = round_half_even(scaled);
+  if (p.type == ValueType::kSigned) {
+    const double half = std::ldexp(1.0, p.length - 1);  // exact: 2^(n-1)
+    std::int64_t v = 0;
+    if (r < -half) {
+      saturated = true;
+      v = p.length >= 64 ? std::numeric_limits<std::int64_t>::min()
+                         : -(std::int64_t{1} << (p.length - 1));
+    } else if (r >= half) {
+      saturated = true;
+      v = p.length >= 64 ? std::numeric_limits<std::int64_t>::max()
+                         : (std::int64_t{1} << (p.length - 1)) - 1;
+    } else {
+      v = static_cast<std::int64_t>(r);
+    }
+    return static_cast<std::uint64_t>(v) & p.raw_mask;
+  }
+  if (r < 0.0) {
+    saturated = true;
+    return 0;
+  }
+  if (r >= std::ldexp(1.0, p.length)) {
+    saturated = true;
+    return p.raw_mask;
+  }
+  return static_cast<std::uint64_t>(r);
+}
+
+std::uint64_t to_raw(const Plan& p, double phys, bool& saturated) noexcept {
+  double v = phys;
+  if (p.clamp_phys) {
+    if (v < p.minimum) {
+      v = p.minimum;
+      saturated = true;
+    } else if (v > p.maximum) {
+      v = p.maximum;
+      saturated = true;
+    }
+  }
+  const double scaled = (v - p.offset) / p.factor;
+  switch (p.type) {
+    case ValueType::kFloat32: {
+      constexpr double kMax = std::numeric_limits<float>::max();
+      double f = scaled;
+      if (!(std::fabs(f) <= kMax)) {
+        f = std::copysign(kMax, f);
+        saturated = true;
+      }
+      return std::bit_cast<std::uint32_t>(static_cast<float>(f));
+    }
+    case ValueType::kFloat64: {
+      double f = scaled;
+      if (!std::isfinite(f)) {
+        f = std::copysign(std::numeric_limits<double>::max(), f);
+        saturated = true;
+      }
+      return std::bit_cast<std::uint64_t>(f);
+    }
+    case ValueType::kUnsigned:
+    case ValueType::kSigned:
+      break;
+  }
+  if (!std::isfinite(scaled)) {  // huge phys with a tiny factor
+    saturated = true;
+    return to_integer_raw(p, std::copysign(std::ldexp(1.0, 64), scaled), saturated);
+  }
+  return to_integer_raw(p, scaled, saturated);
+}
+
+}  // namespace
+
+MessageCodec::MessageCodec(const Message& message) : message_(&message) {
+  const auto& signals = message.signals;
+  plans_.resize(signals.size());
+  for (std::size_t i = 0; i < signals.size(); ++i) {
+    const Signal& s = signals[i];
+    Plan& p = plans_[i];
+    // parse_file/parse_string have checked the layout; a hand-built Message
+    // with a signal outside the 64-byte space gets a signal that never decodes.
+    const auto layout = detail::bit_layout(s.start_bit, s.length, s.byte_order);
+    if (layout) {
+      p.steps = layout->steps;
+      p.step_count = layout->step_count;
+      p.end_byte = layout->end_byte;
+    } else {
+      p.end_byte = std::numeric_limits<std::uint32_t>::max();
+    }
+    p.length = static_cast<std::uint8_t>(std::clamp<std::uint32_t>(s.length, 1, 64));
+    p.type = s.value_type;
+    p.factor = s.factor;
+    p.offset = s.offset;
+    p.minimum = s.minimum;
+    p.maximum = s.maximum;
+    p.clamp_phys = !(s.minimum == 0.0 && s.maximum == 0.0) && s.minimum <= s.maximum;
+    p.raw_mask = p.length >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << p.length) - 1;
+    if (s.mux.is_multiplexed) {
+      for (std::size_t j = 0; j < signals.size(); ++j) {
+        if (j != i && signals[j].name == s.mux.multiplexor)
+          p.mux_parent = static_cast<std::int32_t>(j);
+      }
+      p.ranges = s.mux.ranges.data();
+      p.range_count = s.mux.ranges.size();
+    }
+    if (s.start_value_raw && std::isfinite(*s.start_value_raw)) {
+      bool ignored = false;
+      Plan integer = p;
+      integer.type = s.value_type == ValueType::kSigned ? ValueType::kSigned : ValueType::kUnsigned;
+      p.has_start_raw = true;
+      p.start_raw = to_integer_raw(integer, *s.start_value_raw, ignored);
+    }
+  }
+  // Multiplexors first: a signal's presence depends on the already encoded switch.
+  std::vector<std::size_t> depth(plans_.size(), 0);
+  for (std::size_t i = 0; i < plans_.size(); ++i) {
+    for (std::int32_t cur = plans_[i].mux_parent; cur >= 0 && depth[i] <= plans_.size();
+         cur = plans_[static_cast<std::size_t>(cur)].mux_parent) {
+      ++depth[i];
+    }
+  }
+  encode_order_.resize(plans_.size());
+  for (std::size_t i = 0; i < plans_.size(); ++i) encode_order_[i] = static_cast<std::uint32_t>(i);
+  std::stable_sort(encode_order_.begin(), encode_order_.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return depth[a] < depth[b]; });
+}
+
+MessageCodec::~MessageCodec() = default;
+MessageCodec::MessageCodec(MessageCodec&&) noexcept = default;
+MessageCodec& MessageCodec::operator=(MessageCodec&&) noexcept = default;
+
+std::size_t MessageCodec::signal_count() const { return plans_.size(); }
+
+std::optional<std::size_t> MessageCodec::signal_index(std::string_view name) const {
+  const auto& signals = message_->signals;
+  for (std::size_t i = 0; i < signals.size(); ++i) {
+    if (signals[i].name == name) return i;
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+enum class Presence : std::uint8_t { kPresent, kInactive, kMissing };
+
+// Walks the chain of multiplexors above signal i.
+Presence presence(const std::vector<Plan>& plans, std::size_t i, const std::uint8_t* data,
+                  std::size_t size) noexcept {
+  std::size_t cur = i;
+  for (std::size_t depth = 0; plans[cur].mux_parent >= 0 && depth <= plans.size(); ++depth) {
+    const auto parent = static_cast<std::size_t>(plans[cur].mux_parent);
+    if (plans[parent].end_byte > size) return Presence::kMissing;
+    if (!in_ranges(plans[cur], extract(plans[parent], data))) return Presence::kInactive;
+    cur = parent;
+  }
+  return Presence::kPresent;
+}
+
+}  // namespace
+
+DecodeResult MessageCodec::decode(std::span<const std::uint8_t> data, std::span<double> phys,
+                                  std::span<std::uint8_t> valid) const noexcept {
+  DecodeResult result;
+  const std::size_t n = plans_.size();
+  if (phys.size() < n || valid.size() < n) return result;
+  const std::size_t size = data.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Plan& p = plans_[i];
+    valid[i] = 0;
+    if (p.end_byte > size) {
+      ++result.missing;
+      continue;
+    }
+    if (p.mux_parent >= 0) {
+      const Presence state = presence(plans_, i, data.data(), size);
+      if (state == Presence::kMissing) ++result.missing;
+      if (state != Presence::kPresent) continue;
+    }
+    phys[i] = to_phys(p, extract(p, data.data()));
+    valid[i] = 1;
+    ++result.decoded;
+  }
+  return result;
+}
+
+std::uint64_t MessageCodec::decode_raw(std::span<const std::uint8_t> data,
+                                       std::size_t signal) const noexcept {
+  if (signal >= plans_.size() || plans_[signal].end_byte > data.size()) return 0;
+  return extract(plans_[signal], data.data());
+}
+
+double MessageCodec::raw_to_phys(std::uint64_t raw, std::size_t signal) const noexcept {
+  if (signal >= plans_.size()) return std::numeric_limits<double>::quiet_NaN();
+  return to_phys(plans_[signal], raw & plans_[signal].raw_mask);
+}
+
+EncodeResult MessageCodec::encode(std::span<const double> phys,
+                                  std::span<std::uint8_t> data) const noexcept {
+  EncodeResult result;
+  const std::size_t length = message_->length;
+  if (data.size() < length || phys.size() < plans_.size()) {
+    result.short_buffer = true;
+    return result;
+  }
+  std::fill_n(data.data(), length, std::uint8_t{0});
+  for (const std::uint32_t i : encode_order_) {
+    const Plan& p = plans_[i];
+    if (p.end_byte > length) continue;
+    if (p.mux_parent >= 0 && presence(plans_, i, data.data(), length) != Presence::kPresent) {
+      continue;
+    }
+    bool saturated = false;
+    std::uint64_t raw = 0;
+    if (!std::isfinite(phys[i])) {
+      ++result.non_finite;
+      raw = p.has_start_raw ? p.start_raw : to_raw(p, 0.0, saturated);
+    } else {
+      raw = to_raw(p, phys[i], saturated);
+      if (saturated) ++result.saturated;
+    }
+    insert(p, raw, data.data());
+  }
+  return result;
+}
+
+void MessageCodec::encode_raw(std::uint64_t raw, std::size_t signal,
+                              std::span<std::uint8_t> data) const noexcept {
+  if (signal >= plans_.size() || plans_[signal].end_byte > data.size()) return;
+  insert(plans_[signal], raw, data.data());
+}
+
+}  // namespace hil::dbc
