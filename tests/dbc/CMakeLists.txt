@@ -9,3 +9,37 @@ hil_gtest(NAME test_dbc
           test_e2e.cpp test_large_input.cpp
   LIBS hil_dbc)
 target_compile_definitions(test_dbc PRIVATE ${HIL_DBC_TEST_DEFS})
+
+# Its own executable: it replaces the global operator new.
+hil_gtest(NAME test_dbc_no_allocation SOURCES test_no_allocation.cpp LIBS hil_dbc)
+target_compile_definitions(test_dbc_no_allocation PRIVATE ${HIL_DBC_TEST_DEFS})
+
+# The hil-dbc tool on known input; expected output checked by hand against the
+# frames of test_codec.cpp.
+if(TARGET hil-dbc)
+  set(HIL_DBC_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  add_test(NAME hil_dbc_decode_sample
+    COMMAND sh -c "\"$1\" decode \"$2/codec_cases.dbc\" \"$2/sample.log\" | diff -u \"$2/sample.decoded\" -"
+            sh $<TARGET_FILE:hil-dbc> ${HIL_DBC_DATA})
+  add_test(NAME hil_dbc_decode_bad_lines_exit_3
+    COMMAND sh -c "printf '100#C0\\nnot a frame\\n' | \"$1\" decode \"$2/codec_cases.dbc\"; test $? -eq 3"
+            sh $<TARGET_FILE:hil-dbc> ${HIL_DBC_DATA})
+  add_test(NAME hil_dbc_encode_torque
+    COMMAND $<TARGET_FILE:hil-dbc> encode ${PROJECT_SOURCE_DIR}/config/hil.dbc ECU_TorqueCmd
+            TorqueCmd_FL=100 TorqueCmd_FR=-0.25)
+  # 100 Nm / 0.5 = raw 200 = 0xC8; -0.25 / 0.5 = -0.5 rounds half to even: 0.
+  set_tests_properties(hil_dbc_encode_torque PROPERTIES PASS_REGULAR_EXPRESSION "^100#C800000000000000\n$")
+  add_test(NAME hil_dbc_encode_extended_value_name
+    COMMAND $<TARGET_FILE:hil-dbc> encode ${HIL_DBC_DATA}/codec_cases.dbc J1939Speed Selector=High Speed=64)
+  set_tests_properties(hil_dbc_encode_extended_value_name PROPERTIES
+    PASS_REGULAR_EXPRESSION "^18FEF1FE#0200400000000000\n$")
+  add_test(NAME hil_dbc_parse_error_exit_1
+    COMMAND sh -c "\"$1\" dump \"$2/bad_byte_order.dbc\" 2>&1; test $? -eq 1"
+            sh $<TARGET_FILE:hil-dbc> ${HIL_DBC_DATA})
+  set_tests_properties(hil_dbc_parse_error_exit_1 PROPERTIES PASS_REGULAR_EXPRESSION
+    "bad_byte_order.dbc:2:14: expected byte order 0 \\(Motorola\\) or 1 \\(Intel\\), found '3'")
+  add_test(NAME hil_dbc_help COMMAND $<TARGET_FILE:hil-dbc> --help)
+  set_tests_properties(hil_dbc_help PROPERTIES PASS_REGULAR_EXPRESSION "EXIT STATUS")
+  set_tests_properties(hil_dbc_decode_sample hil_dbc_decode_bad_lines_exit_3 hil_dbc_encode_torque
+    hil_dbc_encode_extended_value_name hil_dbc_parse_error_exit_1 hil_dbc_help PROPERTIES LABELS unit)
+endif()
