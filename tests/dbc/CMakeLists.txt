@@ -43,3 +43,16 @@ if(TARGET hil-dbc)
   set_tests_properties(hil_dbc_decode_sample hil_dbc_decode_bad_lines_exit_3 hil_dbc_encode_torque
     hil_dbc_encode_extended_value_name hil_dbc_parse_error_exit_1 hil_dbc_help PROPERTIES LABELS unit)
 endif()
+
+# Independent oracle: canmatrix reads the same raw values (Debian's python3-canmatrix
+# lives in the system interpreter, so prefer /usr/bin/python3 over any other on PATH).
+find_program(HIL_SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(HIL_SYSTEM_PYTHON3 NAMES python3)
+if(TARGET hil-dbc AND HIL_SYSTEM_PYTHON3)
+  add_test(NAME dbc_canmatrix_oracle
+    COMMAND ${HIL_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/canmatrix_oracle.py
+            --hil-dbc $<TARGET_FILE:hil-dbc> --frames 200 --random-messages 40
+            ${PROJECT_SOURCE_DIR}/config/hil.dbc ${HIL_DBC_DATA}/codec_cases.dbc
+            ${HIL_DBC_DATA}/sloppy.dbc)
+  set_tests_properties(dbc_canmatrix_oracle PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+endif()
