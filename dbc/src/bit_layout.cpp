@@ -29,7 +29,7 @@ std::optional<BitLayout> bit_layout(std::uint32_t start_bit, std::uint32_t lengt
     const auto bit = static_cast<std::uint8_t>(p % 8);
     BitStep* last = layout.step_count > 0 ? &layout.steps[layout.step_count - 1] : nullptr;
     if (last != nullptr && last->byte == byte) {
-      last->mask = static_cast<std::uint8_t>((last->mask << 1) | 1u);
+      last->mask = static_cast<std::uint8_t>((static_cast<unsigned>(last->mask) << 1) | 1u);
     } else {
       layout.steps[layout.step_count++] = BitStep{byte, bit, 1, static_cast<std::uint8_t>(k)};
     }

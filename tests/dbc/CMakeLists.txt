@@ -56,3 +56,34 @@ if(TARGET hil-dbc AND HIL_SYSTEM_PYTHON3)
             ${HIL_DBC_DATA}/sloppy.dbc)
   set_tests_properties(dbc_canmatrix_oracle PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 endif()
+
+# libFuzzer targets (clang, HIL_FUZZ=ON): the DBC library is compiled once more
+# with coverage instrumentation; each target runs for a bounded time from the
+# committed seeds, writing what it finds into the build tree, not the sources.
+if(HIL_FUZZ)
+  set(HIL_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
+  get_target_property(HIL_DBC_SOURCES hil_dbc SOURCES)
+  get_target_property(HIL_DBC_SOURCE_DIR hil_dbc SOURCE_DIR)
+  list(TRANSFORM HIL_DBC_SOURCES PREPEND ${HIL_DBC_SOURCE_DIR}/)
+  add_library(hil_dbc_fuzzing STATIC ${HIL_DBC_SOURCES})
+  target_include_directories(hil_dbc_fuzzing PUBLIC ${HIL_DBC_SOURCE_DIR}/include)
+  target_compile_options(hil_dbc_fuzzing PUBLIC -fsanitize=fuzzer-no-link,address,undefined
+                                                -fno-sanitize-recover=all)
+  hil_warnings(hil_dbc_fuzzing)
+  set(HIL_FUZZ_SECONDS 30 CACHE STRING "Run time of each fuzz test in ctest")
+  foreach(name parser decode)
+    add_executable(fuzz_dbc_${name} fuzz/fuzz_${name}.cpp)
+    hil_warnings(fuzz_dbc_${name})
+    target_compile_options(fuzz_dbc_${name} PRIVATE ${HIL_FUZZ_FLAGS})
+    target_link_options(fuzz_dbc_${name} PRIVATE ${HIL_FUZZ_FLAGS})
+    target_link_libraries(fuzz_dbc_${name} PRIVATE hil_dbc_fuzzing)
+    target_compile_definitions(fuzz_dbc_${name} PRIVATE ${HIL_DBC_TEST_DEFS})
+    add_dependencies(fuzz fuzz_dbc_${name})
+    set(corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${name}_corpus)
+    add_test(NAME fuzz_dbc_${name}
+      COMMAND sh -c "mkdir -p \"$2\" && exec \"$1\" -max_total_time=$4 -max_len=16384 -timeout=10 -rss_limit_mb=2048 \"$2\" \"$3\""
+              sh $<TARGET_FILE:fuzz_dbc_${name}> ${corpus}
+              ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}_seeds ${HIL_FUZZ_SECONDS})
+    set_tests_properties(fuzz_dbc_${name} PROPERTIES LABELS fuzz)
+  endforeach()
+endif()

@@ -19,9 +19,10 @@ std::pair<double, double> phys_interval(const Signal& s) {
     lo = -1e12;
     hi = 1e12;
   } else {
-    const double raw_lo = s.value_type == ValueType::kSigned ? -std::ldexp(1.0, s.length - 1) : 0.0;
-    const double raw_hi = s.value_type == ValueType::kSigned ? std::ldexp(1.0, s.length - 1) - 1
-                                                             : std::ldexp(1.0, s.length) - 1;
+    const int bits = static_cast<int>(s.length);
+    const double raw_lo = s.value_type == ValueType::kSigned ? -std::ldexp(1.0, bits - 1) : 0.0;
+    const double raw_hi = s.value_type == ValueType::kSigned ? std::ldexp(1.0, bits - 1) - 1
+                                                             : std::ldexp(1.0, bits) - 1;
     lo = std::min(raw_lo * s.factor + s.offset, raw_hi * s.factor + s.offset);
     hi = std::max(raw_lo * s.factor + s.offset, raw_hi * s.factor + s.offset);
   }

@@ -1,5 +1,6 @@
 // hil-dbc encode: signal assignments in, one cansend-ready frame out.
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cstdio>
 #include <string>
@@ -73,15 +74,9 @@ int encode(const dbc::Database& db, const std::string& message,
   std::vector<std::uint8_t> data(m->length);
   const dbc::EncodeResult r = codec.encode(phys, data);
   // CAN FD carries 0..8, 12, 16, 20, 24, 32, 48 or 64 bytes: pad up to the next.
-  if (m->fd) {
-    std::size_t padded = data.size();
-    for (const std::size_t n : {8, 12, 16, 20, 24, 32, 48, 64}) {
-      if (data.size() <= n) {
-        padded = std::max(data.size(), n == 8 ? data.size() : n);
-        break;
-      }
-    }
-    data.resize(padded, 0);
+  if (m->fd && data.size() > 8) {
+    constexpr std::array<std::size_t, 7> kFdLengths = {12, 16, 20, 24, 32, 48, 64};
+    data.resize(*std::lower_bound(kFdLengths.begin(), kFdLengths.end(), data.size()), 0);
   }
   if (r.saturated > 0) {
     err << "hil-dbc: warning: " << r.saturated
