@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "bit_layout.hpp"
@@ -10,6 +11,13 @@
 namespace hil::dbc {
 
 struct MessageCodec::SignalPlan {
+  // Fast path: the signal lies in the 8 bytes from window_base, which are read
+  // as one 64-bit word (little-endian for Intel, big-endian for Motorola), so
+  // extraction is one shift and one mask. Else the byte-wise steps are used.
+  bool window = false;
+  bool window_big_endian = false;
+  std::uint8_t window_base = 0;
+  std::uint8_t window_shift = 0;
   std::array<detail::BitStep, 9> steps{};
   std::uint8_t step_count = 0;
   std::uint8_t length = 0;
@@ -21,6 +29,9 @@ struct MessageCodec::SignalPlan {
   double minimum = 0.0;
   double maximum = 0.0;
   std::uint64_t raw_mask = 0;
+  // Raw bit range as doubles: [raw_low, raw_high_exclusive), exact powers of two.
+  double raw_low = 0.0;
+  double raw_high_exclusive = 0.0;
   std::int32_t mux_parent = -1;  // index of the multiplexor selecting this signal
   const MuxRange* ranges = nullptr;
   std::size_t range_count = 0;
@@ -32,7 +43,27 @@ namespace {
 
 using Plan = MessageCodec::SignalPlan;
 
-std::uint64_t extract(const Plan& p, const std::uint8_t* data) noexcept {
+std::uint64_t load_word(const std::uint8_t* bytes, bool big_endian) noexcept {
+  std::uint64_t w = 0;
+  std::memcpy(&w, bytes, sizeof w);
+  const bool swap = big_endian == (std::endian::native == std::endian::little);
+  return swap ? __builtin_bswap64(w) : w;
+}
+
+void store_word(std::uint8_t* bytes, std::uint64_t w, bool big_endian) noexcept {
+  const bool swap = big_endian == (std::endian::native == std::endian::little);
+  if (swap) w = __builtin_bswap64(w);
+  std::memcpy(bytes, &w, sizeof w);
+}
+
+bool use_window(const Plan& p, std::size_t size) noexcept {
+  return p.window && size >= std::size_t{p.window_base} + 8u;
+}
+
+std::uint64_t extract(const Plan& p, const std::uint8_t* data, std::size_t size) noexcept {
+  if (use_window(p, size)) {
+    return (load_word(data + p.window_base, p.window_big_endian) >> p.window_shift) & p.raw_mask;
+  }
   std::uint64_t raw = 0;
   for (std::uint8_t i = 0; i < p.step_count; ++i) {
     const detail::BitStep& s = p.steps[i];
@@ -41,7 +72,14 @@ std::uint64_t extract(const Plan& p, const std::uint8_t* data) noexcept {
   return raw;
 }
 
-void insert(const Plan& p, std::uint64_t raw, std::uint8_t* data) noexcept {
+void insert(const Plan& p, std::uint64_t raw, std::uint8_t* data, std::size_t size) noexcept {
+  if (use_window(p, size)) {
+    std::uint8_t* at = data + p.window_base;
+    const std::uint64_t mask = p.raw_mask << p.window_shift;
+    const std::uint64_t w = load_word(at, p.window_big_endian);
+    store_word(at, (w & ~mask) | ((raw << p.window_shift) & mask), p.window_big_endian);
+    return;
+  }
   for (std::uint8_t i = 0; i < p.step_count; ++i) {
     const detail::BitStep& s = p.steps[i];
     const auto bits = static_cast<std::uint8_t>((raw >> s.value_shift) & s.mask);
@@ -76,26 +114,27 @@ bool in_ranges(const Plan& p, std::uint64_t raw) noexcept {
   return false;
 }
 
-// Rounds half to even independently of the thread's floating-point rounding mode.
+// Rounds half to even: after adding 1.5 * 2^52 no fraction bits are left, so the
+// FPU rounds in its mode, round-to-nearest-even (FE_TONEAREST, the C and C++
+// default, which nothing in hil-sim changes). This is std::nearbyint without the
+// libm call baseline x86-64 needs; it relies on IEEE semantics (no -ffast-math,
+// which would fold the two additions away).
 double round_half_even(double x) noexcept {
-  const double floor = std::floor(x);
-  const double fraction = x - floor;  // exact
-  if (fraction < 0.5) return floor;
-  if (fraction > 0.5) return floor + 1.0;
-  return std::fmod(floor, 2.0) == 0.0 ? floor : floor + 1.0;
+  constexpr double kShift = 0x1.8p52;
+  if (!(std::fabs(x) < 0x1p51)) return x;  // integral already
+  return (x + kShift) - kShift;
 }
 
 // Integer raw value of a scaled value, saturated to the signal's bit range.
 std::uint64_t to_integer_raw(const Plan& p, double scaled, bool& saturated) noexcept {
   const double r = round_half_even(scaled);
   if (p.type == ValueType::kSigned) {
-    const double half = std::ldexp(1.0, p.length - 1);  // exact: 2^(n-1)
     std::int64_t v = 0;
-    if (r < -half) {
+    if (r < p.raw_low) {
       saturated = true;
       v = p.length >= 64 ? std::numeric_limits<std::int64_t>::min()
                          : -(std::int64_t{1} << (p.length - 1));
-    } else if (r >= half) {
+    } else if (r >= p.raw_high_exclusive) {
       saturated = true;
       v = p.length >= 64 ? std::numeric_limits<std::int64_t>::max()
                          : (std::int64_t{1} << (p.length - 1)) - 1;
@@ -108,7 +147,7 @@ std::uint64_t to_integer_raw(const Plan& p, double scaled, bool& saturated) noex
     saturated = true;
     return 0;
   }
-  if (r >= std::ldexp(1.0, p.length)) {
+  if (r >= p.raw_high_exclusive) {
     saturated = true;
     return p.raw_mask;
   }
@@ -151,7 +190,7 @@ std::uint64_t to_raw(const Plan& p, double phys, bool& saturated) noexcept {
   }
   if (!std::isfinite(scaled)) {  // huge phys with a tiny factor
     saturated = true;
-    return to_integer_raw(p, std::copysign(std::ldexp(1.0, 64), scaled), saturated);
+    return to_integer_raw(p, std::copysign(0x1p64, scaled), saturated);
   }
   return to_integer_raw(p, scaled, saturated);
 }
@@ -182,7 +221,28 @@ MessageCodec::MessageCodec(const Message& message) : message_(&message) {
     p.maximum = s.maximum;
     p.clamp_phys = !(s.minimum == 0.0 && s.maximum == 0.0) && s.minimum <= s.maximum;
     p.raw_mask = p.length >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << p.length) - 1;
+    const bool is_signed = s.value_type == ValueType::kSigned;
+    p.raw_low = is_signed ? -std::ldexp(1.0, p.length - 1) : 0.0;
+    p.raw_high_exclusive = std::ldexp(1.0, is_signed ? p.length - 1 : p.length);
+    if (layout && message.length >= 8) {
+      std::uint32_t first_byte = layout->steps[0].byte;
+      for (std::uint8_t k = 0; k < layout->step_count; ++k) {
+        first_byte = std::min<std::uint32_t>(first_byte, layout->steps[k].byte);
+      }
+      const std::uint32_t base = std::min(first_byte, message.length - 8);
+      if (layout->end_byte <= base + 8) {
+        p.window = true;
+        p.window_base = static_cast<std::uint8_t>(base);
+        p.window_big_endian = s.byte_order == ByteOrder::kMotorola;
+        // The raw LSB (the first step) sits at this bit of the word.
+        const detail::BitStep& lsb = layout->steps[0];
+        p.window_shift =
+            static_cast<std::uint8_t>(p.window_big_endian ? 56 - 8 * (lsb.byte - base) + lsb.shift
+                                                          : 8 * (lsb.byte - base) + lsb.shift);
+      }
+    }
     if (s.mux.is_multiplexed) {
+      multiplexed_ = true;
       for (std::size_t j = 0; j < signals.size(); ++j) {
         if (j != i && signals[j].name == s.mux.multiplexor)
           p.mux_parent = static_cast<std::int32_t>(j);
@@ -237,7 +297,7 @@ Presence presence(const std::vector<Plan>& plans, std::size_t i, const std::uint
   for (std::size_t depth = 0; plans[cur].mux_parent >= 0 && depth <= plans.size(); ++depth) {
     const auto parent = static_cast<std::size_t>(plans[cur].mux_parent);
     if (plans[parent].end_byte > size) return Presence::kMissing;
-    if (!in_ranges(plans[cur], extract(plans[parent], data))) return Presence::kInactive;
+    if (!in_ranges(plans[cur], extract(plans[parent], data, size))) return Presence::kInactive;
     cur = parent;
   }
   return Presence::kPresent;
@@ -263,7 +323,7 @@ DecodeResult MessageCodec::decode(std::span<const std::uint8_t> data, std::span<
       if (state == Presence::kMissing) ++result.missing;
       if (state != Presence::kPresent) continue;
     }
-    phys[i] = to_phys(p, extract(p, data.data()));
+    phys[i] = to_phys(p, extract(p, data.data(), size));
     valid[i] = 1;
     ++result.decoded;
   }
@@ -273,7 +333,7 @@ DecodeResult MessageCodec::decode(std::span<const std::uint8_t> data, std::span<
 std::uint64_t MessageCodec::decode_raw(std::span<const std::uint8_t> data,
                                        std::size_t signal) const noexcept {
   if (signal >= plans_.size() || plans_[signal].end_byte > data.size()) return 0;
-  return extract(plans_[signal], data.data());
+  return extract(plans_[signal], data.data(), data.size());
 }
 
 double MessageCodec::raw_to_phys(std::uint64_t raw, std::size_t signal) const noexcept {
@@ -290,6 +350,11 @@ EncodeResult MessageCodec::encode(std::span<const double> phys,
     return result;
   }
   std::fill_n(data.data(), length, std::uint8_t{0});
+  // Without multiplexing no signal's presence depends on bytes already written,
+  // so the signals of the first 8 bytes are gathered in registers and stored once.
+  const bool gather = !multiplexed_ && length >= 8;
+  std::uint64_t gathered_le = 0;
+  std::uint64_t gathered_be = 0;
   for (const std::uint32_t i : encode_order_) {
     const Plan& p = plans_[i];
     if (p.end_byte > length) continue;
@@ -305,7 +370,16 @@ EncodeResult MessageCodec::encode(std::span<const double> phys,
       raw = to_raw(p, phys[i], saturated);
       if (saturated) ++result.saturated;
     }
-    insert(p, raw, data.data());
+    if (gather && p.window && p.window_base == 0) {
+      (p.window_big_endian ? gathered_be : gathered_le) |= (raw & p.raw_mask) << p.window_shift;
+    } else {
+      insert(p, raw, data.data(), length);
+    }
+  }
+  if (gather) {
+    // Signals do not overlap (checked by the parser) and the bytes start at 0: OR merges.
+    const std::uint64_t w = load_word(data.data(), false);
+    store_word(data.data(), w | gathered_le | __builtin_bswap64(gathered_be), false);
   }
   return result;
 }
@@ -313,7 +387,7 @@ EncodeResult MessageCodec::encode(std::span<const double> phys,
 void MessageCodec::encode_raw(std::uint64_t raw, std::size_t signal,
                               std::span<std::uint8_t> data) const noexcept {
   if (signal >= plans_.size() || plans_[signal].end_byte > data.size()) return;
-  insert(plans_[signal], raw, data.data());
+  insert(plans_[signal], raw, data.data(), data.size());
 }
 
 }  // namespace hil::dbc

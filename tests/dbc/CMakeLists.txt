@@ -87,3 +87,5 @@ if(HIL_FUZZ)
     set_tests_properties(fuzz_dbc_${name} PROPERTIES LABELS fuzz)
   endforeach()
 endif()
+
+hil_benchmark(NAME bench_dbc SOURCES bench_dbc.cpp LIBS hil_dbc)

@@ -70,6 +70,7 @@ class MessageCodec {
   const Message* message_;
   std::vector<SignalPlan> plans_;
   std::vector<std::uint32_t> encode_order_;  // multiplexors before the signals they select
+  bool multiplexed_ = false;
 };
 
 }  // namespace hil::dbc
