@@ -499,8 +499,13 @@ Database parse_file(const std::filesystem::path& path) {
                          " MB, found " + std::to_string(size >> 20) + " MB");
   }
   std::string text;
-  if (!ec) text.reserve(static_cast<std::size_t>(size));
-  text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (!ec) {
+    text.resize(static_cast<std::size_t>(size));
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+  } else {
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
   if (in.bad()) throw ParseError(name, 0, 0, "read error");
   return parse_string(text, name);
 }
