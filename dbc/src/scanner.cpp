@@ -159,23 +159,6 @@ std::uint64_t Scanner::unsigned_integer(std::string_view what) {
   return value;
 }
 
-std::int64_t Scanner::integer(std::string_view what) {
-  skip_space();
-  const Position at = position();
-  const std::size_t begin = pos_;
-  std::string_view t = number_text();
-  const bool negative = t.starts_with('-');
-  if (t.starts_with('-') || t.starts_with('+')) t.remove_prefix(1);
-  std::uint64_t magnitude = 0;
-  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), magnitude);
-  const std::uint64_t limit = negative ? (1ULL << 63) : (1ULL << 63) - 1;
-  if (t.empty() || ec != std::errc() || end != t.data() + t.size() || magnitude > limit ||
-      (!at_end() && is_name_char(peek()))) {
-    fail_token(at, begin, what);
-  }
-  return negative ? static_cast<std::int64_t>(0 - magnitude) : static_cast<std::int64_t>(magnitude);
-}
-
 double Scanner::number(std::string_view what) {
   skip_space();
   const Position at = position();

@@ -40,7 +40,6 @@ class Scanner {
   std::string_view optional_name();       // empty if no name follows on this line
   std::string string();                   // "...", with \" and \\ escapes, may span lines
   std::uint64_t unsigned_integer(std::string_view what);
-  std::int64_t integer(std::string_view what);
   double number(std::string_view what);  // DBC real: -1, .25, 1e-3, +2.
 
   void skip_statement();  // up to and including the next ';' outside strings

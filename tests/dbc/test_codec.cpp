@@ -302,3 +302,23 @@ TEST(Codec, DefaultInterfaceMotorolaBrakeFrame) {
 
 }  // namespace
 }  // namespace hil::dbc::test
+
+namespace hil::dbc::test {
+namespace {
+
+TEST(Codec, LongerPayloadDecodesTheSameAndUnknownIdsAreNotFound) {
+  const Database& db = default_interface();
+  EXPECT_EQ(db.find(0x7FF, false), nullptr);
+  EXPECT_EQ(db.find(0x100, true), nullptr);  // 0x100 exists only as a standard id
+  EXPECT_EQ(db.find("NoSuchMessage"), nullptr);
+  const MessageCodec codec(message(db, "ECU_BrakeCmd"));
+  std::vector<std::uint8_t> frame = {0x12, 0x34, 0x56, 0x78, 0x9A, 0xBC, 0x0E, 0x5D};
+  const Decoded exact = decode(codec, frame);
+  frame.resize(64, 0xFF);  // a padded CAN FD frame carrying the classic message
+  const Decoded padded = decode(codec, frame);
+  EXPECT_EQ(padded.phys, exact.phys);
+  EXPECT_EQ(padded.result.decoded, codec.signal_count());
+}
+
+}  // namespace
+}  // namespace hil::dbc::test

@@ -36,12 +36,12 @@ struct E2eConfig {
   std::string counter_signal;   // empty: no counter
   std::string checksum_signal;  // empty: no checksum
   ChecksumAlgorithm algorithm = ChecksumAlgorithm::kNone;
-  std::uint16_t data_id = 0;                          // profile 1
+  std::uint16_t data_id = 0;               // profile 1
+  std::vector<std::uint8_t> data_id_list;  // profile 2: 16 entries
+  // A jump larger than this is an error (1: every frame expected).
+  std::uint32_t max_counter_jump = 1;
   E2eDataIdMode data_id_mode = E2eDataIdMode::kBoth;  // profile 1
   std::string data_id_nibble_signal;                  // profile 1, kNibble: a 4-bit signal
-  std::vector<std::uint8_t> data_id_list;             // profile 2: 16 entries
-  std::uint32_t max_counter_jump =
-      1;  // a jump larger than this is an error (1: every frame expected)
 };
 
 enum class E2eStatus : std::uint8_t {
