@@ -1,6 +1,7 @@
 // Statement parser of the DBC format: one function per keyword. Statements that
 // refer to messages by id are collected in ParseState and applied afterwards.
 #include <cctype>
+#include <cmath>
 #include <fstream>
 #include <string>
 
@@ -384,7 +385,7 @@ class Parser {
       s_.skip_space();
       const Position at = s_.position();
       const double raw = s_.number("a raw value");
-      if (raw != static_cast<double>(static_cast<std::int64_t>(raw))) {
+      if (!(std::fabs(raw) < 9.2e18) || raw != std::trunc(raw)) {
         s_.fail_at(at, "expected an integer raw value");
       }
       v.raw = static_cast<std::int64_t>(raw);

@@ -141,7 +141,7 @@ class Resolver {
         if (*number >= 0 && *number < static_cast<double>(values.size())) {
           return values[static_cast<std::size_t>(*number)];
         }
-        return static_cast<std::int64_t>(*number);
+        return *number;  // an index outside the enumeration: kept as written
       }
       case AttributeType::kString:
         break;
