@@ -26,6 +26,10 @@ struct MessageCodec::SignalPlan {
   std::uint32_t end_byte = 0;
   double factor = 1.0;
   double offset = 0.0;
+  // For a power-of-two factor, multiplying by its reciprocal is exactly the
+  // division (both scale by 2^-k), and a multiplication is much cheaper.
+  bool factor_power_of_two = false;
+  double inverse_factor = 1.0;
   double minimum = 0.0;
   double maximum = 0.0;
   std::uint64_t raw_mask = 0;
@@ -165,7 +169,8 @@ std::uint64_t to_raw(const Plan& p, double phys, bool& saturated) noexcept {
       saturated = true;
     }
   }
-  const double scaled = (v - p.offset) / p.factor;
+  const double scaled =
+      p.factor_power_of_two ? (v - p.offset) * p.inverse_factor : (v - p.offset) / p.factor;
   switch (p.type) {
     case ValueType::kFloat32: {
       constexpr double kMax = std::numeric_limits<float>::max();
@@ -217,6 +222,10 @@ MessageCodec::MessageCodec(const Message& message) : message_(&message) {
     p.type = s.value_type;
     p.factor = s.factor;
     p.offset = s.offset;
+    int exponent = 0;
+    const double mantissa = std::frexp(s.factor, &exponent);
+    p.factor_power_of_two = std::fabs(mantissa) == 0.5 && exponent > -1000 && exponent < 1000;
+    p.inverse_factor = p.factor_power_of_two ? 1.0 / s.factor : 0.0;
     p.minimum = s.minimum;
     p.maximum = s.maximum;
     p.clamp_phys = !(s.minimum == 0.0 && s.maximum == 0.0) && s.minimum <= s.maximum;
