@@ -115,7 +115,7 @@ void BM_Parse1MB(benchmark::State& state) {
     benchmark::DoNotOptimize(messages);
   }
   state.counters["messages"] = static_cast<double>(messages);
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
+  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(text.size()));
 }
 BENCHMARK(BM_Parse1MB)->Unit(benchmark::kMillisecond);
 
