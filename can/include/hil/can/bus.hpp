@@ -11,11 +11,11 @@
 namespace hil::can {
 
 enum class BusState : std::uint8_t {
-  kUp,           // interface up, socket open
-  kDown,         // interface down (ENETDOWN); reopen attempts continue
-  kGone,         // interface removed (ENODEV); reopen attempts continue
-  kErrorPassive, // controller reported error passive
-  kBusOff,       // controller reported bus-off
+  kUp,            // interface up, socket open
+  kDown,          // interface down (ENETDOWN); reopen attempts continue
+  kGone,          // interface removed (ENODEV); reopen attempts continue
+  kErrorPassive,  // controller reported error passive
+  kBusOff,        // controller reported bus-off
 };
 
 const char* to_string(BusState state);
@@ -35,8 +35,10 @@ struct BusCounters {
   std::uint64_t tx_dropped = 0;            // ENOBUFS/EAGAIN/ENETDOWN, dropped
   std::uint64_t tx_retried = 0;            // ENOBUFS/EAGAIN, queued for retry
   std::uint64_t tx_invalid = 0;
-  std::uint64_t rx_invalid = 0;            // malformed frames (bad length) seen on the socket
-  std::uint64_t reconnects = 0;
+  std::uint64_t rx_invalid = 0;       // malformed frames (bad length) seen on the socket
+  std::uint64_t reconnects = 0;       // outages ended: interface back up or reopened
+  std::uint64_t reopen_attempts = 0;  // reopen tries while down or gone (back-off paced)
+  std::uint64_t rx_error_frames = 0;  // error frames received; each also counted by class below
   // error frames by class (can_err_mask)
   std::uint64_t err_bus_off = 0;
   std::uint64_t err_passive = 0;
