@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <linux/can.h>
 #include <linux/can/raw.h>
+#include <linux/sock_diag.h>
 #include <net/if.h>
 #include <sys/ioctl.h>
 #include <sys/socket.h>
@@ -277,6 +278,26 @@ struct SocketCanBus::Impl {
     return TransmitAttempt::kFailed;
   }
 
+  // The kernel's drop count only grows; values may arrive out of date (a frame's stamp
+  // is taken when it was queued), so only a newer value adds.
+  void account_drops(std::uint32_t dropped_total) {
+    const auto newer_by = static_cast<std::int32_t>(dropped_total - last_overflow_count);
+    if (newer_by <= 0) return;
+    counters.rx_dropped_by_kernel += static_cast<std::uint32_t>(newer_by);
+    last_overflow_count = dropped_total;
+  }
+
+  // SO_RXQ_OVFL only reports drops with the next frame that makes it into the queue; after
+  // a burst that ends in drops, nothing would tell. SO_MEMINFO reads the count now.
+  void reconcile_drops() {
+    std::array<std::uint32_t, SK_MEMINFO_VARS> meminfo{};
+    socklen_t size = sizeof(meminfo);
+    if (getsockopt(fd, SOL_SOCKET, SO_MEMINFO, meminfo.data(), &size) == 0 &&
+        size >= (SK_MEMINFO_DROPS + 1) * sizeof(std::uint32_t)) {
+      account_drops(meminfo[SK_MEMINFO_DROPS]);
+    }
+  }
+
   // One received message into `out`; false if it was not a data frame for the caller.
   bool decode(std::size_t index, Frame& out) {
     const mmsghdr& message = rx_messages[index];
@@ -290,11 +311,9 @@ struct SocketCanBus::Impl {
         std::memcpy(&ts, CMSG_DATA(c), sizeof(ts));
         timestamp_ns = std::int64_t{ts.tv_sec} * 1'000'000'000 + ts.tv_nsec;
       } else if (c->cmsg_type == SO_RXQ_OVFL) {
-        std::uint32_t dropped_total;  // socket's cumulative drop count
+        std::uint32_t dropped_total;  // socket's cumulative drop count when this frame queued
         std::memcpy(&dropped_total, CMSG_DATA(c), sizeof(dropped_total));
-        counters.rx_dropped_by_kernel +=
-            static_cast<std::uint32_t>(dropped_total - last_overflow_count);
-        last_overflow_count = dropped_total;
+        account_drops(dropped_total);
       }
     }
     const canfd_frame& raw = rx_frames[index];
@@ -407,6 +426,7 @@ SendResult SocketCanBus::send(const Frame& frame) {
 void SocketCanBus::poll() {
   Impl& d = *impl_;
   if (d.link == BusState::kUp) {
+    d.reconcile_drops();
     d.transmitter.flush(d.counters, [&d](const Frame& f) { return d.transmit(f); });
   } else {
     d.try_reconnect();

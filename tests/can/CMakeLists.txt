@@ -4,3 +4,8 @@ hil_gtest(NAME test_virtual_bus SOURCES test_virtual_bus.cpp LIBS hil_can)
 hil_gtest(NAME test_can_frames SOURCES test_frame_check.cpp test_error_frame.cpp LIBS hil_can)
 target_include_directories(test_can_frames PRIVATE ${PROJECT_SOURCE_DIR}/can/src)
 hil_gtest(NAME test_socketcan_open SOURCES test_socketcan_open.cpp LIBS hil_can)
+
+add_library(hil_vcan_support STATIC vcan_support.cpp)
+target_include_directories(hil_vcan_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+hil_warnings(hil_vcan_support)
+hil_gtest(NAME test_vcan SOURCES test_vcan.cpp LIBS hil_can hil_vcan_support LABELS vcan)
