@@ -9,3 +9,13 @@ add_library(hil_vcan_support STATIC vcan_support.cpp)
 target_include_directories(hil_vcan_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 hil_warnings(hil_vcan_support)
 hil_gtest(NAME test_vcan SOURCES test_vcan.cpp LIBS hil_can hil_vcan_support LABELS vcan)
+
+# Not hil_benchmark(): it needs vcan, so its ctest carries label vcan (a short run).
+# Full length, inside the guest:
+#   tests/vm/run-in-vm -- build/tests/can/bench_can
+add_executable(bench_can bench_can.cpp)
+hil_warnings(bench_can)
+target_link_libraries(bench_can PRIVATE hil_can hil_vcan_support benchmark::benchmark Threads::Threads)
+add_test(NAME bench_can COMMAND bench_can --benchmark_min_time=0.01)
+set_tests_properties(bench_can PROPERTIES LABELS vcan SKIP_RETURN_CODE 77
+                     ENVIRONMENT HIL_BENCH_CAN_FRAMES=20000)

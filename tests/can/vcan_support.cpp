@@ -79,12 +79,15 @@ int BackgroundProcess::wait() {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-BackgroundProcess::~BackgroundProcess() {
+void BackgroundProcess::stop() {
   if (pid_ <= 0) return;
   kill(pid_, SIGTERM);
   int status = 0;
   waitpid(pid_, &status, 0);
+  pid_ = -1;
 }
+
+BackgroundProcess::~BackgroundProcess() { stop(); }
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path);

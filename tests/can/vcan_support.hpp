@@ -49,6 +49,8 @@ class BackgroundProcess {
   bool running() const { return pid_ > 0; }
   // Waits for exit (no signal); returns the exit status, -1 if killed or not started.
   int wait();
+  // SIGTERM, then waits; the process may flush and exit cleanly.
+  void stop();
 
  private:
   pid_t pid_ = -1;
