@@ -119,6 +119,11 @@ OpenResult open_socket(const SocketCanOptions& options, const std::vector<can_fi
   if (options.fd && !set_option(fd, SOL_CAN_RAW, CAN_RAW_FD_FRAMES, on)) {
     return fail(OpenFailure::kNotFdCapable, "CAN_RAW_FD_FRAMES");
   }
+  if (options.receive_buffer_bytes > 0 &&
+      !set_option(fd, SOL_SOCKET, SO_RCVBUFFORCE, options.receive_buffer_bytes) &&
+      !set_option(fd, SOL_SOCKET, SO_RCVBUF, options.receive_buffer_bytes)) {
+    return fail(OpenFailure::kOther, "SO_RCVBUF");
+  }
   if (!set_option(fd, SOL_SOCKET, SO_TIMESTAMPNS, on))
     return fail(OpenFailure::kOther, "SO_TIMESTAMPNS");
   if (!set_option(fd, SOL_SOCKET, SO_RXQ_OVFL, on)) return fail(OpenFailure::kOther, "SO_RXQ_OVFL");
@@ -390,6 +395,9 @@ SocketCanBus::SocketCanBus(SocketCanOptions options) {
   if (options.interface.empty() || options.interface.size() >= IFNAMSIZ) {
     throw SocketCanError("SocketCanBus: interface name '" + options.interface +
                          "' must have 1 to " + std::to_string(IFNAMSIZ - 1) + " characters");
+  }
+  if (options.receive_buffer_bytes < 0) {
+    throw SocketCanError("SocketCanBus: receive_buffer_bytes must be >= 0");
   }
   if (options.receive_batch == 0) throw SocketCanError("SocketCanBus: receive_batch must be > 0");
   if (options.reopen_backoff_min.count() <= 0 ||

@@ -291,6 +291,29 @@ TEST_F(Vcan, WaitingForAnInterfaceOpensItWhenItAppears) {
   EXPECT_TRUE(reaches(bus, BusState::kUp));
 }
 
+TEST_F(Vcan, LargerReceiveBufferHoldsABurstTheDefaultDrops) {
+  constexpr std::uint64_t kBurst = 2000;
+  SocketCanBus default_buffer(options());
+  SocketCanOptions large = options();
+  large.receive_buffer_bytes = 8 << 20;
+  SocketCanBus large_buffer(large);
+  SocketCanBus sender(options());
+  Frame frame;
+  frame.id = 0x55;
+  frame.len = 8;
+  for (std::uint64_t i = 0; i < kBurst; ++i) sender.send(frame);
+  ASSERT_EQ(sender.counters().tx_frames, kBurst);
+  EXPECT_EQ(collect(large_buffer, kBurst).size(), kBurst);
+  const std::size_t default_got = collect(default_buffer, 1).size();
+  std::array<Frame, 64> batch;
+  std::size_t more = 0;
+  while (const std::size_t n = default_buffer.receive(batch)) more += n;
+  default_buffer.poll();
+  EXPECT_LT(default_got + more, kBurst);
+  EXPECT_EQ(default_got + more + default_buffer.counters().rx_dropped_by_kernel, kBurst);
+  EXPECT_EQ(large_buffer.counters().rx_dropped_by_kernel, 0u);
+}
+
 TEST_F(Vcan, ErrorFramesAreCountedByClassAndSetTheState) {
   SocketCanBus bus(options());
   cansend("20000004#0020000000000000");  // controller: TX error passive

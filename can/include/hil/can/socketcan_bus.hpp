@@ -23,6 +23,10 @@ class SocketCanError : public std::runtime_error {
 struct SocketCanOptions : BusOptions {
   std::string interface = "vcan0";
   std::size_t receive_batch = 64;  // frames per recvmmsg() call
+  // Socket receive buffer (SO_RCVBUF; SO_RCVBUFFORCE when allowed). 0: kernel default,
+  // about 300 classic frames; a loop polling once per period needs room for one period's
+  // worth of traffic.
+  int receive_buffer_bytes = 0;
   // true: a missing interface at open is an outage (state kGone, reopened by poll())
   // rather than a SocketCanError.
   bool wait_for_interface = false;
