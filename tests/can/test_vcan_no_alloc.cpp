@@ -39,8 +39,13 @@ auto counted(Call&& call) {
 TEST(VcanNoAlloc, ReceiveSendPollOutageAndReopenAllocateNothing) {
   std::unique_ptr<testing::VcanInterface> vcan = testing::VcanInterface::create();
   if (!vcan) GTEST_SKIP() << testing::kNoVcan;
-  // The counter itself works: one allocation seen.
-  counted([] { return std::make_unique<int>(1); });
+  // The counter itself works: one allocation seen (kept out of reach of new/delete elision).
+  static void* volatile sink = nullptr;
+  counted([] {
+    sink = ::operator new(16);
+    return 0;
+  });
+  ::operator delete(sink);
   ASSERT_EQ(allocations, 1u);
   allocations = 0;
   SocketCanOptions options;

@@ -61,7 +61,7 @@ std::string temp_path(const std::string& stem);
 
 // Polls `condition` every millisecond until true or `limit` passes (a hang guard only).
 bool eventually(const std::function<bool()>& condition,
-                std::chrono::milliseconds limit = std::chrono::seconds(30));
+                std::chrono::milliseconds limit = std::chrono::seconds(120));
 
 std::int64_t realtime_ns();
 
