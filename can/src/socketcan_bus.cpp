@@ -41,6 +41,7 @@ enum class OpenFailure { kNone, kNoSocketCan, kNoInterface, kNotFdCapable, kOthe
 
 struct OpenResult {
   int fd = -1;
+  int ifindex = 0;
   bool interface_up = false;
   OpenFailure failure = OpenFailure::kNone;
   int error = 0;          // errno of the failing call
@@ -136,6 +137,7 @@ OpenResult open_socket(const SocketCanOptions& options, const std::vector<can_fi
   if (ioctl(fd, SIOCGIFFLAGS, &ifr) < 0) {
     return fail(errno == ENODEV ? OpenFailure::kNoInterface : OpenFailure::kOther, "SIOCGIFFLAGS");
   }
+  result.ifindex = ifindex;
   result.interface_up = (ifr.ifr_flags & IFF_UP) != 0;
   result.fd = socket.release();
   return result;
@@ -210,6 +212,7 @@ struct SocketCanBus::Impl {
     if (result.fd < 0) return false;
     close_socket();
     fd = result.fd;
+    bound_ifindex = result.ifindex;
     last_overflow_count = 0;
     link = result.interface_up ? BusState::kUp : BusState::kDown;
     controller = BusState::kUp;
@@ -246,18 +249,33 @@ struct SocketCanBus::Impl {
     return std::chrono::nanoseconds(options.reopen_backoff_min).count();
   }
 
+  // While down the socket stays bound with its filters and resumes as it is. Unless the
+  // interface was deleted meanwhile (a new one may have the same name): then it is gone.
+  bool interface_back_up() {
+    ifreq ifr = interface_request(options.interface);
+    if (ioctl(fd, SIOCGIFINDEX, &ifr) < 0 || ifr.ifr_ifindex != bound_ifindex) {
+      start_outage(BusState::kGone);
+      return false;
+    }
+    if (ioctl(fd, SIOCGIFFLAGS, &ifr) < 0 || (ifr.ifr_flags & IFF_UP) == 0) return false;
+    // Consume the error the kernel queued when the link went down, so that the next
+    // receive does not report the outage that is over; ENODEV means we were unbound.
+    int pending = 0;
+    socklen_t size = sizeof(pending);
+    getsockopt(fd, SOL_SOCKET, SO_ERROR, &pending, &size);
+    if (pending == ENODEV) {
+      start_outage(BusState::kGone);
+      return false;
+    }
+    return true;
+  }
+
   void try_reconnect() {
     const std::int64_t now = monotonic_ns();
     if (now < next_reopen_ns) return;
     ++counters.reopen_attempts;
     if (link == BusState::kDown && fd >= 0) {
-      // Still bound with our filters: resume the same socket once the interface is up.
-      ifreq ifr = interface_request(options.interface);
-      if (ioctl(fd, SIOCGIFFLAGS, &ifr) == 0) {
-        if (ifr.ifr_flags & IFF_UP) return end_outage();
-      } else {
-        start_outage(BusState::kGone);
-      }
+      if (interface_back_up()) return end_outage();
     } else {
       OpenResult result;
       if (try_open(result) && link == BusState::kUp) return end_outage();
@@ -384,8 +402,9 @@ struct SocketCanBus::Impl {
   std::vector<mmsghdr> rx_messages;
   BusCounters counters;
   int fd = -1;
-  BusState link = BusState::kGone;        // kUp, kDown or kGone
-  BusState controller = BusState::kUp;    // kUp, kErrorPassive or kBusOff, from error frames
+  BusState link = BusState::kGone;      // kUp, kDown or kGone
+  BusState controller = BusState::kUp;  // kUp, kErrorPassive or kBusOff, from error frames
+  int bound_ifindex = 0;
   std::uint32_t last_overflow_count = 0;  // SO_RXQ_OVFL value last seen on this socket
   std::int64_t next_reopen_ns = 0;
   std::int64_t backoff_ns = 0;

@@ -253,6 +253,47 @@ TEST_F(Vcan, InterfaceDownThenUpIsReportedAndResumed) {
   EXPECT_EQ(bus.send(frame), SendResult::kSent);
 }
 
+TEST_F(Vcan, OutageSeenFirstBySendIsReportedOnce) {
+  SocketCanBus bus(options());
+  Frame frame;
+  frame.id = 0x30;
+  ASSERT_TRUE(vcan_->set_up(false));
+  ASSERT_TRUE(eventually([&] {
+    bus.send(frame);  // ENETDOWN from send; receive() is not called during the outage
+    return bus.state() == BusState::kDown;
+  }));
+  ASSERT_TRUE(vcan_->set_up(true));
+  ASSERT_TRUE(eventually([&] {
+    bus.poll();
+    return bus.state() == BusState::kUp;
+  }));
+  // The error the kernel queued at link-down must not come back as a second outage.
+  std::array<Frame, 4> batch;
+  for (int i = 0; i < 5; ++i) {
+    bus.receive(batch);
+    bus.poll();
+  }
+  EXPECT_EQ(bus.state(), BusState::kUp);
+  EXPECT_EQ(bus.counters().reconnects, 1u);
+}
+
+TEST_F(Vcan, InterfaceReplacedWhileDownIsReopened) {
+  SocketCanBus bus(options());
+  ASSERT_TRUE(vcan_->set_up(false));
+  ASSERT_TRUE(reaches(bus, BusState::kDown));
+  // Deleted and re-added under the same name before the next reconnect check.
+  ASSERT_TRUE(vcan_->remove());
+  ASSERT_TRUE(vcan_->add_again());
+  ASSERT_TRUE(eventually([&] {
+    bus.poll();
+    return bus.state() == BusState::kUp;
+  }));
+  cansend("0B1#01");  // received only if the socket is bound to the new interface
+  const std::vector<Frame> got = collect(bus, 1);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].id, 0x0B1u);
+}
+
 TEST_F(Vcan, InterfaceDeletedAndReAddedIsReopened) {
   SocketCanOptions filtered = options();
   filtered.receive_ids = {{0x0A1, false}};
