@@ -1,1 +1,1 @@
-# Filled in by the hil-log work.
+# placeholder until hil-log lands

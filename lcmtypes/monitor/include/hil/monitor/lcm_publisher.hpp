@@ -1,0 +1,85 @@
+#pragma once
+// The monitor's LCM side: publishes the loop's snapshots on HIL_STATE / HIL_STATS
+// (and frames on HIL_CAN when enabled), and hands HIL_COMMAND messages to a callback.
+// Runs on a non-real-time thread; one thread calls all of it. LCM trouble (an URL
+// that cannot be created, a failing publish) is reported once on stderr and counted,
+// never thrown: the simulator keeps running without monitoring.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "hil/can/frame.hpp"
+#include "hil/monitor/can_frame_message.hpp"
+#include "hil/monitor/channels.hpp"
+#include "hil/monitor/command.hpp"
+#include "hil/monitor/monitor_counters.hpp"
+#include "hil/rt/snapshot.hpp"
+
+namespace hil::monitor {
+
+inline constexpr double kMaxStateRateHz = 1000.0;
+
+enum class PublishStatus : std::uint8_t { kOk, kEncodeError, kSendError };
+
+struct PublisherConfig {
+  std::string url{kDefaultLcmUrl};
+  double loop_period_s = 1e-3;
+  // HIL_STATE every Nth tick, N = ceil(loop rate / state_rate_hz): every tick of a
+  // 1 ms loop by default, every 10th of a 100 us loop. 0 disables HIL_STATE.
+  double state_rate_hz = kMaxStateRateHz;
+  double stats_rate_hz = 1.0;  // HIL_STATS, by the loop's monotonic time; 0 disables
+  bool publish_can = false;    // HIL_CAN: one message per frame given to publish_frame()
+};
+
+class LcmPublisher {
+ public:
+  using CommandHandler = std::function<void(const Command&)>;
+
+  // Throws std::invalid_argument for a configuration out of range (before any LCM).
+  LcmPublisher(PublisherConfig config, CommandHandler on_command);
+  ~LcmPublisher();
+  LcmPublisher(const LcmPublisher&) = delete;
+  LcmPublisher& operator=(const LcmPublisher&) = delete;
+
+  bool lcm_available() const { return counters_.lcm_available; }
+  std::uint64_t state_decimation() const { return state_decimation_; }
+
+  // Publishes what is due for this snapshot; a snapshot of an already seen tick is
+  // ignored, so the caller may hand the latest snapshot as often as it likes.
+  void publish(const rt::Snapshot& snapshot);
+  // HIL_STATS now, whatever the rate (e.g. the final statistics at shutdown).
+  void publish_stats(const rt::Snapshot& snapshot);
+  void publish_frame(const can::Frame& frame, FrameDirection direction, std::uint64_t tick);
+
+  // Waits up to timeout_ms for HIL_COMMAND messages, then dispatches all that are
+  // queued; returns how many valid commands went to the callback. Without LCM it
+  // just sleeps timeout_ms, so a caller's loop keeps its pace.
+  int handle_commands(int timeout_ms);
+
+  const MonitorCounters& counters() const { return counters_; }
+  const PublisherConfig& config() const { return config_; }
+
+ private:
+  struct Lcm;  // keeps lcm-cpp.hpp and the generated types out of this header
+
+  void publish_state(const rt::Snapshot& snapshot);
+  bool publish_result(std::string_view channel, PublishStatus status);
+  void dispatch_command(const void* data, std::size_t size);
+
+  PublisherConfig config_;
+  CommandHandler on_command_;
+  std::uint64_t state_decimation_ = 1;
+  std::int64_t stats_period_ns_ = 0;
+  MonitorCounters counters_;
+  bool have_tick_ = false;
+  std::uint64_t last_tick_ = 0;
+  bool have_state_ = false;
+  std::uint64_t last_state_tick_ = 0;
+  bool have_stats_ = false;
+  std::int64_t last_stats_ns_ = 0;
+  bool publish_error_reported_ = false;
+  std::unique_ptr<Lcm> lcm_;
+};
+
+}  // namespace hil::monitor
