@@ -1,0 +1,35 @@
+# LCM monitoring and run logs (issue 7).
+# Unit tests need nothing but the build; the round-trip tests run the real LCM
+# tools over multicast, each test process in its own network namespace with
+# multicast routed over loopback only (needs root; skipped with the reason otherwise).
+find_program(LCM_LOGGER lcm-logger REQUIRED)
+find_program(LCM_LOGPLAYER lcm-logplayer REQUIRED)
+
+add_library(hil_lcm_test_support STATIC
+  support/loopback_multicast.cpp
+  support/subprocess.cpp
+  support/test_snapshots.cpp
+  support/csv_table.cpp)
+target_include_directories(hil_lcm_test_support PUBLIC support)
+target_link_libraries(hil_lcm_test_support PUBLIC hil_monitor)
+target_compile_definitions(hil_lcm_test_support PUBLIC
+  HIL_LOG_EXE="$<TARGET_FILE:hil-log>"
+  LCM_LOGGER_EXE="${LCM_LOGGER}"
+  LCM_LOGPLAYER_EXE="${LCM_LOGPLAYER}")
+add_dependencies(hil_lcm_test_support hil-log)
+hil_warnings(hil_lcm_test_support)
+
+hil_gtest(NAME test_lcm_monitor
+  SOURCES test_latency_percentile.cpp test_messages.cpp test_command_message.cpp
+          test_publisher_config.cpp
+  LIBS hil_monitor hil_log_reader hil_lcm_test_support)
+
+hil_gtest(NAME test_lcm_log_file
+  SOURCES test_log_file.cpp test_hil_log_cli.cpp
+  LIBS hil_log_reader hil_monitor hil_lcm_test_support)
+
+# Real LCM on loopback multicast; HIL_LCM_ROUNDTRIP_S sets the round trip's
+# length (default 5 s; the issue's acceptance run is 60 s).
+hil_gtest(NAME test_lcm_roundtrip
+  SOURCES test_lcm_roundtrip.cpp
+  LIBS hil_monitor hil_log_reader hil_lcm_test_support)

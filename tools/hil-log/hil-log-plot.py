@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Draws the plots of a hil-sim run from the CSV files hil-log writes.
 
 Called by `hil-log plot`; usable alone:

@@ -82,7 +82,9 @@ int plot_run(LogFile& log, const RunSummary& summary, const PlotRequest& request
   }
   const fs::path histogram_csv = dir / "latency_histogram.csv";
   write_histogram(summary, histogram_csv);
-  return run_and_wait({"python3", request.script, "--state", state_csv.string(), "--histogram",
+  // Debian's interpreter, where python3-matplotlib is, before whatever PATH offers.
+  const std::string python = fs::exists("/usr/bin/python3", error) ? "/usr/bin/python3" : "python3";
+  return run_and_wait({python, request.script, "--state", state_csv.string(), "--histogram",
                        histogram_csv.string(), "--out", dir.string()});
 }
 

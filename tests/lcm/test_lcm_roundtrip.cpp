@@ -1,0 +1,248 @@
+// Through real LCM: the publisher sends over UDP multicast (loopback only, in the
+// test's own network namespace), lcm-logger records, hil-log reads the file back.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <lcm/lcm-cpp.hpp>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "csv_table.hpp"
+#include "hil/hil_command_t.hpp"
+#include "hil/monitor/lcm_publisher.hpp"
+#include "loopback_multicast.hpp"
+#include "subprocess.hpp"
+#include "test_snapshots.hpp"
+
+namespace fs = std::filesystem;
+using hil::monitor::LcmPublisher;
+using hil::monitor::PublisherConfig;
+
+namespace {
+
+constexpr std::int64_t kPeriodNs = 1'000'000;  // 1 kHz
+
+// One port per test so that parallel ctest jobs never hear each other, even if
+// they share a network namespace.
+std::string url_for_port(int port) {
+  return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
+}
+
+class LcmRoundTrip : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string why_not = hil::test::isolate_network();
+    if (!why_not.empty()) GTEST_SKIP() << "no private loopback multicast: " << why_not;
+    dir_ = fs::temp_directory_path() / ("hil_lcm_roundtrip_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!dir_.empty()) fs::remove_all(dir_);
+  }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  // lcm-logger on url, recording into log; returns once it demonstrably records.
+  std::unique_ptr<hil::test::Subprocess> start_logger(const std::string& url,
+                                                      const std::string& log) {
+    auto logger = std::make_unique<hil::test::Subprocess>(
+        std::vector<std::string>{LCM_LOGGER_EXE, "--flush-interval=10", "-f", "--lcm-url=" + url,
+                                 log},
+        log + ".out");
+    lcm::LCM probe(url);
+    EXPECT_TRUE(probe.good());
+    const std::uint8_t ping[4] = {1, 2, 3, 4};
+    for (int attempt = 0; attempt < 1000; ++attempt) {
+      probe.publish("HIL_PROBE", ping, sizeof ping);
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      std::error_code error;
+      if (fs::exists(log, error) && fs::file_size(log, error) > 0) return logger;
+    }
+    ADD_FAILURE() << "lcm-logger did not record within 10 s: "
+                  << hil::test::read_text(log + ".out");
+    return logger;
+  }
+
+  void stop_logger(hil::test::Subprocess& logger, const std::string& log) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let the last datagrams in
+    logger.signal(SIGINT);
+    EXPECT_EQ(logger.wait(std::chrono::seconds(10)), 0) << hil::test::read_text(log + ".out");
+  }
+
+  // n states at 1 kHz on absolute deadlines, ticks first_tick.. ; returns the
+  // achieved publishing rate.
+  static double publish_states(LcmPublisher& publisher, std::uint64_t first_tick, std::uint64_t n) {
+    timespec start{};
+    clock_gettime(CLOCK_MONOTONIC, &start);
+    timespec deadline = start;
+    for (std::uint64_t i = 0; i < n; ++i) {
+      publisher.publish(hil::test::make_snapshot(first_tick + i, kPeriodNs));
+      deadline.tv_nsec += kPeriodNs;
+      if (deadline.tv_nsec >= 1'000'000'000) {
+        deadline.tv_nsec -= 1'000'000'000;
+        ++deadline.tv_sec;
+      }
+      while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline, nullptr) == EINTR) {
+      }
+    }
+    timespec end{};
+    clock_gettime(CLOCK_MONOTONIC, &end);
+    const double seconds = static_cast<double>(end.tv_sec - start.tv_sec) +
+                           static_cast<double>(end.tv_nsec - start.tv_nsec) * 1e-9;
+    return static_cast<double>(n) / seconds;
+  }
+
+  hil::test::CsvTable states_of(const std::string& log) {
+    const std::string csv = log + ".csv";
+    const int status = hil::test::run_command(
+        {HIL_LOG_EXE, "csv", log, "--channel", "HIL_STATE", "-o", csv}, csv + ".out");
+    EXPECT_EQ(status, 0) << hil::test::read_text(csv + ".out");
+    return hil::test::read_csv(csv);
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(LcmRoundTrip, EveryStateArrivesInOrderWithEveryField) {
+  const char* seconds_env = std::getenv("HIL_LCM_ROUNDTRIP_S");
+  const double seconds = seconds_env ? std::atof(seconds_env) : 5.0;
+  ASSERT_GT(seconds, 0.0);
+  const auto n = static_cast<std::uint64_t>(seconds * 1000.0);
+  const std::string url = url_for_port(7711);
+  const std::string log = path("roundtrip.lcmlog");
+
+  auto logger = start_logger(url, log);
+  PublisherConfig config;
+  config.url = url;
+  LcmPublisher publisher(config, nullptr);
+  ASSERT_TRUE(publisher.lcm_available());
+  const double rate_hz = publish_states(publisher, 0, n);
+  stop_logger(*logger, log);
+
+  EXPECT_EQ(publisher.counters().states_published, n);
+  EXPECT_EQ(publisher.counters().publish_errors, 0u);
+  const hil::test::CsvTable table = states_of(log);
+  const std::size_t tick_column = table.column("tick");
+  ASSERT_LT(tick_column, table.header.size());
+
+  std::uint64_t in_order = 0;
+  long double previous = -1;
+  const auto expected = hil::test::expected_state_columns();
+  for (const auto& row : table.rows) {
+    const long double tick = hil::test::parse_cell(row[tick_column]);
+    ASSERT_GT(tick, previous) << "order not kept";
+    previous = tick;
+    ++in_order;
+    const hil::rt::Snapshot snapshot =
+        hil::test::make_snapshot(static_cast<std::uint64_t>(tick), kPeriodNs);
+    for (const auto& [name, field] : expected) {
+      ASSERT_EQ(hil::test::parse_cell(row[table.column(name)]), field(snapshot))
+          << name << " of tick " << static_cast<long long>(tick);
+    }
+  }
+  const std::uint64_t lost = n - std::min<std::uint64_t>(n, table.rows.size());
+  std::printf(
+      "[ MEASURED ] %llu states published at %.1f Hz over %.1f s, %zu recorded by "
+      "lcm-logger, loss %llu (%.4f %%)\n",
+      static_cast<unsigned long long>(n), rate_hz, seconds, table.rows.size(),
+      static_cast<unsigned long long>(lost),
+      100.0 * static_cast<double>(lost) / static_cast<double>(n));
+  RecordProperty("states_published", std::to_string(n));
+  RecordProperty("states_recorded", std::to_string(table.rows.size()));
+  RecordProperty("publish_rate_hz", std::to_string(rate_hz));
+  EXPECT_EQ(table.rows.size(), n) << "loss " << lost << " of " << n;
+  EXPECT_EQ(in_order, table.rows.size());
+}
+
+TEST_F(LcmRoundTrip, ReplayedLogRecordsTheSameStates) {
+  const std::string url = url_for_port(7712);
+  const std::string replay_url = url_for_port(7713);
+  const std::string original = path("original.lcmlog");
+  const std::string replayed = path("replayed.lcmlog");
+  {
+    auto logger = start_logger(url, original);
+    PublisherConfig config;
+    config.url = url;
+    LcmPublisher publisher(config, nullptr);
+    publish_states(publisher, 1000, 1000);
+    stop_logger(*logger, original);
+  }
+  auto logger = start_logger(replay_url, replayed);
+  ASSERT_EQ(hil::test::run_command({LCM_LOGPLAYER_EXE, "--lcm-url=" + replay_url, original},
+                                   path("logplayer.out"), std::chrono::seconds(60)),
+            0)
+      << hil::test::read_text(path("logplayer.out"));
+  stop_logger(*logger, replayed);
+
+  const hil::test::CsvTable first = states_of(original);
+  const hil::test::CsvTable second = states_of(replayed);
+  ASSERT_EQ(first.rows.size(), 1000u);
+  ASSERT_EQ(second.rows.size(), first.rows.size());
+  ASSERT_EQ(first.header, second.header);
+  // Every field of the state but the log's own receive time.
+  ASSERT_EQ(first.header[0], "log_time_us");
+  for (std::size_t i = 0; i < first.rows.size(); ++i) {
+    ASSERT_TRUE(std::equal(first.rows[i].begin() + 1, first.rows[i].end(),
+                           second.rows[i].begin() + 1, second.rows[i].end()))
+        << "state " << i;
+  }
+}
+
+TEST_F(LcmRoundTrip, CommandsReachTheCallbackAndInvalidOnesAreCounted) {
+  const std::string url = url_for_port(7714);
+  PublisherConfig config;
+  config.url = url;
+  std::vector<hil::monitor::Command> received;
+  LcmPublisher publisher(config,
+                         [&received](const hil::monitor::Command& c) { received.push_back(c); });
+  ASSERT_TRUE(publisher.lcm_available());
+
+  lcm::LCM sender(url);
+  hil::hil_command_t pause{};
+  pause.sequence = 7;
+  pause.command = hil::hil_command_t::PAUSE;
+  hil::hil_command_t bogus{};
+  bogus.sequence = 8;
+  bogus.command = 99;
+  sender.publish("HIL_COMMAND", &pause);
+  sender.publish("HIL_COMMAND", &bogus);
+  const std::uint8_t garbage[5] = {1, 2, 3, 4, 5};
+  sender.publish("HIL_COMMAND", garbage, sizeof garbage);
+
+  for (int i = 0; i < 200 && publisher.counters().commands_received < 3; ++i) {
+    publisher.handle_commands(10);
+  }
+  ASSERT_EQ(received.size(), 1u);
+  EXPECT_EQ(received[0].kind, hil::monitor::CommandKind::kPause);
+  EXPECT_EQ(received[0].sequence, 7);
+  EXPECT_EQ(publisher.counters().commands_received, 3u);
+  EXPECT_EQ(publisher.counters().commands_rejected, 2u);
+}
+
+TEST(LcmPublisherFailure, SurvivesANetworkWithoutMulticastRoute) {
+  const std::string why_not = hil::test::isolate_network(hil::test::MulticastRoute::kNone);
+  if (!why_not.empty()) GTEST_SKIP() << why_not;
+  PublisherConfig config;
+  config.url = url_for_port(7715);
+  LcmPublisher publisher(config, nullptr);
+  for (std::uint64_t tick = 0; tick < 100; ++tick) {
+    publisher.publish(hil::test::make_snapshot(tick, kPeriodNs));
+  }
+  const auto& counters = publisher.counters();
+  EXPECT_EQ(counters.states_published, 0u);
+  if (counters.lcm_available) {
+    EXPECT_EQ(counters.publish_errors, 100u + 1u);  // every state and the first stats
+  } else {
+    EXPECT_EQ(counters.not_published, 100u + 1u);
+  }
+  EXPECT_EQ(publisher.handle_commands(0), 0);
+}
+
+}  // namespace
