@@ -8,8 +8,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <lcm/lcm-cpp.hpp>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -35,6 +38,33 @@ std::string url_for_port(int port) {
   return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
 }
 
+// The receiving side asks for a 4 MiB socket buffer (net.core.rmem_max on Debian
+// 12): LCM's default lets a logger that is descheduled for ~0.1 s on a loaded
+// machine lose datagrams. docs/lcm.md gives lcm-logger the same option.
+std::string receiver_url(const std::string& url) { return url + "&recv_buf_size=4194304"; }
+
+// UDP datagrams the kernel dropped because a receive buffer was full, in this
+// network namespace (/proc/net/snmp is per namespace).
+long long udp_receive_buffer_errors() {
+  std::ifstream snmp("/proc/net/snmp");
+  std::string line;
+  std::vector<std::string> names;
+  while (std::getline(snmp, line)) {
+    if (line.rfind("Udp:", 0) != 0) continue;
+    std::istringstream fields(line.substr(4));
+    std::vector<std::string> words((std::istream_iterator<std::string>(fields)),
+                                   std::istream_iterator<std::string>());
+    if (names.empty()) {
+      names = words;
+      continue;
+    }
+    for (std::size_t i = 0; i < names.size() && i < words.size(); ++i) {
+      if (names[i] == "RcvbufErrors") return std::stoll(words[i]);
+    }
+  }
+  return -1;
+}
+
 class LcmRoundTrip : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -53,8 +83,8 @@ class LcmRoundTrip : public ::testing::Test {
   std::unique_ptr<hil::test::Subprocess> start_logger(const std::string& url,
                                                       const std::string& log) {
     auto logger = std::make_unique<hil::test::Subprocess>(
-        std::vector<std::string>{LCM_LOGGER_EXE, "--flush-interval=10", "-f", "--lcm-url=" + url,
-                                 log},
+        std::vector<std::string>{LCM_LOGGER_EXE, "--flush-interval=10", "-f",
+                                 "--lcm-url=" + receiver_url(url), log},
         log + ".out");
     lcm::LCM probe(url);
     EXPECT_TRUE(probe.good());
@@ -123,8 +153,10 @@ TEST_F(LcmRoundTrip, EveryStateArrivesInOrderWithEveryField) {
   config.url = url;
   LcmPublisher publisher(config, nullptr);
   ASSERT_TRUE(publisher.lcm_available());
+  const long long kernel_drops_before = udp_receive_buffer_errors();
   const double rate_hz = publish_states(publisher, 0, n);
   stop_logger(*logger, log);
+  const long long kernel_drops = udp_receive_buffer_errors() - kernel_drops_before;
 
   EXPECT_EQ(publisher.counters().states_published, n);
   EXPECT_EQ(publisher.counters().publish_errors, 0u);
@@ -133,11 +165,17 @@ TEST_F(LcmRoundTrip, EveryStateArrivesInOrderWithEveryField) {
   ASSERT_LT(tick_column, table.header.size());
 
   std::uint64_t in_order = 0;
+  std::uint64_t loss_bursts = 0;
+  std::uint64_t longest_burst = 0;
   long double previous = -1;
   const auto expected = hil::test::expected_state_columns();
   for (const auto& row : table.rows) {
     const long double tick = hil::test::parse_cell(row[tick_column]);
     ASSERT_GT(tick, previous) << "order not kept";
+    if (tick > previous + 1) {
+      ++loss_bursts;
+      longest_burst = std::max(longest_burst, static_cast<std::uint64_t>(tick - previous - 1));
+    }
     previous = tick;
     ++in_order;
     const hil::rt::Snapshot snapshot =
@@ -150,10 +188,14 @@ TEST_F(LcmRoundTrip, EveryStateArrivesInOrderWithEveryField) {
   const std::uint64_t lost = n - std::min<std::uint64_t>(n, table.rows.size());
   std::printf(
       "[ MEASURED ] %llu states published at %.1f Hz over %.1f s, %zu recorded by "
-      "lcm-logger, loss %llu (%.4f %%)\n",
+      "lcm-logger, loss %llu (%.4f %%) in %llu burst(s), longest %llu; kernel receive-buffer "
+      "drops %lld\n",
       static_cast<unsigned long long>(n), rate_hz, seconds, table.rows.size(),
       static_cast<unsigned long long>(lost),
-      100.0 * static_cast<double>(lost) / static_cast<double>(n));
+      100.0 * static_cast<double>(lost) / static_cast<double>(n),
+      static_cast<unsigned long long>(loss_bursts), static_cast<unsigned long long>(longest_burst),
+      kernel_drops);
+  RecordProperty("kernel_receive_buffer_drops", std::to_string(kernel_drops));
   RecordProperty("states_published", std::to_string(n));
   RecordProperty("states_recorded", std::to_string(table.rows.size()));
   RecordProperty("publish_rate_hz", std::to_string(rate_hz));
@@ -226,22 +268,39 @@ TEST_F(LcmRoundTrip, CommandsReachTheCallbackAndInvalidOnesAreCounted) {
   EXPECT_EQ(publisher.counters().commands_rejected, 2u);
 }
 
-TEST(LcmPublisherFailure, SurvivesANetworkWithoutMulticastRoute) {
+TEST(LcmPublisherFailure, SurvivesAnUrlThatCannotBeCreated) {
+  // Without a multicast route LCM's udpm provider refuses to start.
   const std::string why_not = hil::test::isolate_network(hil::test::MulticastRoute::kNone);
   if (!why_not.empty()) GTEST_SKIP() << why_not;
   PublisherConfig config;
   config.url = url_for_port(7715);
   LcmPublisher publisher(config, nullptr);
+  EXPECT_FALSE(publisher.lcm_available());
   for (std::uint64_t tick = 0; tick < 100; ++tick) {
     publisher.publish(hil::test::make_snapshot(tick, kPeriodNs));
   }
-  const auto& counters = publisher.counters();
-  EXPECT_EQ(counters.states_published, 0u);
-  if (counters.lcm_available) {
-    EXPECT_EQ(counters.publish_errors, 100u + 1u);  // every state and the first stats
-  } else {
-    EXPECT_EQ(counters.not_published, 100u + 1u);
+  EXPECT_EQ(publisher.counters().states_published, 0u);
+  EXPECT_EQ(publisher.counters().not_published, 100u + 1u);  // every state and the first stats
+  EXPECT_EQ(publisher.handle_commands(0), 0);
+}
+
+TEST(LcmPublisherFailure, KeepsGoingWhenTheNetworkVanishesUnderIt) {
+  const std::string why_not = hil::test::isolate_network();
+  if (!why_not.empty()) GTEST_SKIP() << why_not;
+  PublisherConfig config;
+  config.url = url_for_port(7716);
+  LcmPublisher publisher(config, nullptr);
+  ASSERT_TRUE(publisher.lcm_available());
+  publisher.publish(hil::test::make_snapshot(0, kPeriodNs));
+  EXPECT_EQ(publisher.counters().states_published, 1u);
+
+  ASSERT_EQ(hil::test::run_command({"ip", "route", "del", "224.0.0.0/4", "dev", "lo"}, "/dev/null"),
+            0);
+  for (std::uint64_t tick = 1; tick <= 100; ++tick) {
+    publisher.publish(hil::test::make_snapshot(tick, kPeriodNs));
   }
+  EXPECT_EQ(publisher.counters().states_published, 1u);
+  EXPECT_EQ(publisher.counters().publish_errors, 100u);
   EXPECT_EQ(publisher.handle_commands(0), 0);
 }
 
