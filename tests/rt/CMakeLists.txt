@@ -1,1 +1,2 @@
-# Filled in by the rt work.
+hil_gtest(NAME test_rt_loop SOURCES test_periodic_loop.cpp test_handoff.cpp test_latency_summary.cpp
+          LIBS hil_rt)
