@@ -1,6 +1,7 @@
 #pragma once
 // The unit table: DBC unit strings with their physical dimension and the factor
 // that takes a value in that unit to SI (value_si = value * to_si).
+#include <cstdint>
 #include <optional>
 #include <string_view>
 
