@@ -54,6 +54,7 @@ void PeriodicLoop::run(TickHandler& handler, const std::atomic<bool>& stop,
     context.periods = static_cast<std::uint32_t>(std::min<std::uint64_t>(skipped + 1, UINT32_MAX));
     context.deadline_ns = deadline;
     context.wake_ns = wake;
+    context.wall_ns = clock_.wall_ns();
     context.period_ns = period;
     const TickResult result = handler.on_tick(context, stats_);
     if (result.clear_fault) {

@@ -22,6 +22,7 @@ struct TickContext {
   std::uint32_t periods = 1;     // periods simulated time advances now: 1 + deadlines skipped
   std::int64_t deadline_ns = 0;  // monotonic time of deadline `tick`
   std::int64_t wake_ns = 0;
+  std::int64_t wall_ns = 0;  // CLOCK_REALTIME at wake-up
   std::int64_t period_ns = 0;
 };
 

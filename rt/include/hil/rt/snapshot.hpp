@@ -37,7 +37,27 @@ struct RxStats {
   std::uint64_t saturated_out = 0;     // transmitted values clamped to the signal range
   std::uint64_t timeouts = 0;          // transitions of any input message into timeout
   std::uint32_t inputs_timed_out = 0;  // bit i set: received message i is in timeout now
+  // Added by the rt work (after the fields above, which keep their meaning):
+  std::uint64_t out_of_range = 0;   // frames with a mapped value outside the DBC's [min, max]
+  std::uint64_t ignored = 0;        // known DBC messages that are no input (or remote frames)
+  std::uint64_t send_failed = 0;    // Bus::send() results kDropped / kInvalid
+  std::uint64_t fault_dropped = 0;  // frames withheld by fault injection (drop, delay overflow)
+  // Rejected frames, all causes (what SIM_Status.RxRejected counts).
+  std::uint64_t rejected() const {
+    return unknown_id + wrong_length + checksum_errors + counter_errors + non_finite + out_of_range;
+  }
 };
+
+// SIM_Status.SimState, as the DBC's value table has it.
+enum class SimState : std::uint8_t {
+  kInit = 0,
+  kRunning = 1,
+  kPaused = 2,
+  kFault = 3,
+  kEcuTimeout = 4,
+};
+
+inline constexpr std::size_t kMaxInputMessages = 32;  // one bit each in inputs_timed_out
 
 struct Snapshot {
   std::uint64_t tick = 0;
@@ -53,6 +73,15 @@ struct Snapshot {
   can::BusState bus_state = can::BusState::kUp;
   can::BusCounters bus{};
   bool paused = false;
+  // Added by the rt work:
+  SimState sim_state = SimState::kInit;
+  std::uint32_t input_count = 0;  // entries of hil.yaml's inputs
+  // Age of each input's last valid frame in simulated time; -1: none yet.
+  std::array<std::int64_t, kMaxInputMessages> input_age_ns{};
+  std::uint64_t commands_applied = 0;
+  std::uint64_t commands_rejected = 0;  // unknown message, or a fault the message cannot carry
+  std::uint64_t model_rejected_steps = 0;
+  std::uint64_t frames_mirror_dropped = 0;  // HIL_CAN frame ring full
 };
 
 }  // namespace hil::rt
