@@ -1,0 +1,32 @@
+#pragma once
+// The seam between hil-sim's monitor thread and whatever watches the simulator.
+// The monitor thread calls, in a loop: on_snapshot() with each new snapshot,
+// on_frame() with each mirrored frame (when frames_wanted()), then poll(), which
+// waits up to timeout_ms for operator commands and queues them for the loop.
+#include <memory>
+#include <string>
+
+#include "hil/rt/handoff.hpp"
+
+namespace hil::sim {
+
+struct MonitorOptions {
+  std::string lcm_url;  // empty: the publisher's default
+  bool publish_can = false;
+  double loop_period_s = 1e-3;
+};
+
+class MonitorSink {
+ public:
+  virtual ~MonitorSink() = default;
+  virtual bool frames_wanted() const = 0;
+  virtual void on_snapshot(const rt::Snapshot& snapshot) = 0;
+  virtual void on_frame(const rt::FrameRecord& record, std::uint64_t tick) = 0;
+  virtual void poll(int timeout_ms, rt::CommandQueue& commands) = 0;
+  virtual void on_stop(const rt::Snapshot& final_snapshot) = 0;
+};
+
+// The LCM publisher where hil-sim is built with it; otherwise a sink that only paces.
+std::unique_ptr<MonitorSink> make_monitor_sink(const MonitorOptions& options);
+
+}  // namespace hil::sim
