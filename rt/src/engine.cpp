@@ -68,6 +68,7 @@ void Engine::State::apply_commands(TickResult& result) {
       case CommandType::kReset: {
         model::InitialCondition initial;
         initial.speed_mps = std::isfinite(command.value) ? command.value : config.initial_speed_mps;
+        initial.yaw_rad = std::isfinite(command.yaw_rad) ? command.yaw_rad : 0.0;
         model.reset(initial);
         commanded = model::VehicleInputs{};
         result.clear_fault = true;
@@ -110,7 +111,7 @@ void Engine::State::apply_fault(const Command& command) {
         f.drop_forever = command.count == 0;
         break;
       case CommandType::kFaultDelay:
-        f.delay_ns = static_cast<std::int64_t>(command.delay_ms) * 1'000'000;
+        f.delay_ns = static_cast<std::int64_t>(command.delay_ticks) * config.loop.period_ns;
         break;
       case CommandType::kFaultHoldCounter:
         if (!tx.has_counter) continue;

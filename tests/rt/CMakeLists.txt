@@ -1,2 +1,3 @@
 hil_gtest(NAME test_rt_loop SOURCES test_periodic_loop.cpp test_handoff.cpp test_latency_summary.cpp
           LIBS hil_rt)
+hil_gtest(NAME test_rt_engine SOURCES test_engine.cpp LIBS hil_rt)

@@ -12,7 +12,7 @@ enum class CommandType : std::uint8_t {
   kSetRoadFriction,  // value: friction scale for every tire (1 = nominal)
   // Fault injection on a transmitted message (message_id; 0 with kFaultClear: all).
   kFaultDrop,             // do not send the next `count` frames (0: until cleared)
-  kFaultDelay,            // send each frame delay_ms later (until cleared)
+  kFaultDelay,            // send each frame delay_ticks periods later (until cleared)
   kFaultHoldCounter,      // counter stuck for the next `count` frames (0: until cleared)
   kFaultSkipCounter,      // counter jumps ahead by `count` once
   kFaultCorruptChecksum,  // wrong checksum in the next `count` frames (0: until cleared)
@@ -24,8 +24,9 @@ struct Command {
   std::uint32_t message_id = 0;  // CAN identifier of a transmitted message
   bool extended = false;
   std::uint32_t count = 0;
-  std::uint32_t delay_ms = 0;
+  std::uint32_t delay_ticks = 0;
   double value = 0.0;
+  double yaw_rad = 0.0;  // kReset
 };
 
 const char* to_string(CommandType type);
