@@ -8,11 +8,7 @@ add_library(hil_monitor
   src/can_frame_message.cpp
   src/command_message.cpp
   src/lcm_publisher.cpp)
-# rt::Snapshot is header-only data (rt/include/hil/rt/snapshot.hpp); it pulls in
-# the can/ and model/ contract headers.
-target_include_directories(hil_monitor
-  PUBLIC include ${PROJECT_SOURCE_DIR}/rt/include ${PROJECT_SOURCE_DIR}/can/include
-         ${PROJECT_SOURCE_DIR}/model/include
-  PRIVATE src)
-target_link_libraries(hil_monitor PUBLIC hil_lcmtypes Eigen3::Eigen)
+target_include_directories(hil_monitor PUBLIC include PRIVATE src)
+# hil_rt: Snapshot, Command and FrameRecord, the hand-off's data.
+target_link_libraries(hil_monitor PUBLIC hil_lcmtypes hil_rt)
 hil_warnings(hil_monitor)

@@ -1,14 +1,14 @@
-// HIL_COMMAND -> Command: valid commands pass whole, anything invalid is rejected.
+// HIL_COMMAND -> rt::Command: valid commands pass whole, anything invalid is rejected.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "hil/monitor/command_message.hpp"
 
 using hil::hil_command_t;
-using hil::monitor::CommandKind;
-using hil::monitor::FaultKind;
 using hil::monitor::to_command;
+using hil::rt::CommandType;
 
 namespace {
 
@@ -19,53 +19,74 @@ hil_command_t command_of(std::int8_t kind) {
   return message;
 }
 
-}  // namespace
-
-TEST(CommandMessage, PauseResumeAndResetDecode) {
-  auto pause = to_command(command_of(hil_command_t::PAUSE));
-  ASSERT_TRUE(pause.command);
-  EXPECT_EQ(pause.command->kind, CommandKind::kPause);
-  EXPECT_EQ(pause.command->sequence, 42);
-  auto resume = to_command(command_of(hil_command_t::RESUME));
-  ASSERT_TRUE(resume.command);
-  EXPECT_EQ(resume.command->kind, CommandKind::kResume);
-
-  hil_command_t reset = command_of(hil_command_t::RESET);
-  reset.reset_speed_mps = 13.9;
-  reset.reset_yaw_rad = -0.25;
-  auto decoded = to_command(reset);
-  ASSERT_TRUE(decoded.command);
-  EXPECT_EQ(decoded.command->kind, CommandKind::kReset);
-  EXPECT_EQ(decoded.command->reset.speed_mps, 13.9);
-  EXPECT_EQ(decoded.command->reset.yaw_rad, -0.25);
+hil_command_t fault_of(std::int8_t kind, std::int32_t id, bool extended = false) {
+  hil_command_t message = command_of(kind);
+  message.message_id = id;
+  message.extended = extended ? 1 : 0;
+  return message;
 }
 
-TEST(CommandMessage, FaultInjectionDecodes) {
-  hil_command_t message = command_of(hil_command_t::FAULT_INJECT);
-  message.fault_message_id = 0x123;
-  message.fault_kind = hil_command_t::FAULT_DELAY;
-  message.fault_delay_ticks = 5;
-  message.fault_frame_count = 10;
-  auto decoded = to_command(message);
+}  // namespace
+
+TEST(CommandMessage, PauseResumeResetAndFrictionDecode) {
+  auto pause = to_command(command_of(hil_command_t::PAUSE));
+  ASSERT_TRUE(pause.command);
+  EXPECT_EQ(pause.command->type, CommandType::kPause);
+  auto resume = to_command(command_of(hil_command_t::RESUME));
+  ASSERT_TRUE(resume.command);
+  EXPECT_EQ(resume.command->type, CommandType::kResume);
+
+  hil_command_t reset = command_of(hil_command_t::RESET);
+  reset.value = 13.9;
+  reset.yaw_rad = -0.25;
+  auto decoded = to_command(reset);
+  ASSERT_TRUE(decoded.command);
+  EXPECT_EQ(decoded.command->type, CommandType::kReset);
+  EXPECT_EQ(decoded.command->value, 13.9);
+  EXPECT_EQ(decoded.command->yaw_rad, -0.25);
+
+  reset.value = std::nan("");  // the configured initial speed
+  decoded = to_command(reset);
+  ASSERT_TRUE(decoded.command);
+  EXPECT_TRUE(std::isnan(decoded.command->value));
+
+  hil_command_t friction = command_of(hil_command_t::SET_ROAD_FRICTION);
+  friction.value = 0.3;
+  decoded = to_command(friction);
+  ASSERT_TRUE(decoded.command);
+  EXPECT_EQ(decoded.command->type, CommandType::kSetRoadFriction);
+  EXPECT_EQ(decoded.command->value, 0.3);
+}
+
+TEST(CommandMessage, EveryFaultKindDecodes) {
+  const std::pair<std::int8_t, CommandType> kinds[] = {
+      {hil_command_t::FAULT_DROP, CommandType::kFaultDrop},
+      {hil_command_t::FAULT_HOLD_COUNTER, CommandType::kFaultHoldCounter},
+      {hil_command_t::FAULT_SKIP_COUNTER, CommandType::kFaultSkipCounter},
+      {hil_command_t::FAULT_CORRUPT_CHECKSUM, CommandType::kFaultCorruptChecksum},
+      {hil_command_t::FAULT_CLEAR, CommandType::kFaultClear}};
+  for (const auto& [kind, type] : kinds) {
+    hil_command_t message = fault_of(kind, 0x123);
+    message.count = 10;
+    auto decoded = to_command(message);
+    ASSERT_TRUE(decoded.command) << decoded.error;
+    EXPECT_EQ(decoded.command->type, type);
+    EXPECT_EQ(decoded.command->message_id, 0x123u);
+    EXPECT_FALSE(decoded.command->extended);
+    EXPECT_EQ(decoded.command->count, 10u);
+  }
+  hil_command_t delay = fault_of(hil_command_t::FAULT_DELAY, 0x18DAF110, true);
+  delay.delay_ticks = 5;
+  auto decoded = to_command(delay);
   ASSERT_TRUE(decoded.command) << decoded.error;
-  EXPECT_EQ(decoded.command->kind, CommandKind::kFaultInject);
-  EXPECT_EQ(decoded.command->fault, FaultKind::kDelay);
-  EXPECT_EQ(decoded.command->fault_message_id, 0x123u);
-  EXPECT_EQ(decoded.command->fault_delay_ticks, 5u);
-  EXPECT_EQ(decoded.command->fault_frame_count, 10u);
+  EXPECT_EQ(decoded.command->type, CommandType::kFaultDelay);
+  EXPECT_EQ(decoded.command->message_id, 0x18DAF110u);
+  EXPECT_TRUE(decoded.command->extended);
+  EXPECT_EQ(decoded.command->delay_ticks, 5u);
 
-  message.fault_kind = hil_command_t::FAULT_CORRUPT_CRC;
-  message.fault_delay_ticks = 0;
-  decoded = to_command(message);
-  ASSERT_TRUE(decoded.command);
-  EXPECT_EQ(decoded.command->fault, FaultKind::kCorruptCrc);
-
-  hil_command_t clear = command_of(hil_command_t::FAULT_CLEAR);
-  clear.fault_message_id = 0x1FFFFFFF;
-  decoded = to_command(clear);
-  ASSERT_TRUE(decoded.command);
-  EXPECT_EQ(decoded.command->kind, CommandKind::kFaultClear);
-  EXPECT_EQ(decoded.command->fault_message_id, 0x1FFFFFFFu);
+  auto clear_all = to_command(fault_of(hil_command_t::FAULT_CLEAR, 0));
+  ASSERT_TRUE(clear_all.command);
+  EXPECT_EQ(clear_all.command->message_id, 0u);
 }
 
 TEST(CommandMessage, InvalidCommandsAreRejectedWithAReason) {
@@ -73,24 +94,27 @@ TEST(CommandMessage, InvalidCommandsAreRejectedWithAReason) {
   EXPECT_FALSE(to_command(command_of(99)).command);
 
   hil_command_t reset = command_of(hil_command_t::RESET);
-  reset.reset_speed_mps = std::nan("");
-  const auto nan_reset = to_command(reset);
-  EXPECT_FALSE(nan_reset.command);
-  EXPECT_FALSE(nan_reset.error.empty());
+  reset.value = std::numeric_limits<double>::infinity();
+  const auto infinite_reset = to_command(reset);
+  EXPECT_FALSE(infinite_reset.command);
+  EXPECT_FALSE(infinite_reset.error.empty());
 
-  hil_command_t fault = command_of(hil_command_t::FAULT_INJECT);
-  fault.fault_message_id = 0x100;
-  fault.fault_kind = 9;
-  EXPECT_FALSE(to_command(fault).command);  // unknown fault kind
-  fault.fault_kind = hil_command_t::FAULT_DELAY;
-  fault.fault_delay_ticks = 0;
-  EXPECT_FALSE(to_command(fault).command);  // a delay of nothing
-  fault.fault_delay_ticks = 2;
-  fault.fault_frame_count = -1;
-  EXPECT_FALSE(to_command(fault).command);  // negative count
-  fault.fault_frame_count = 0;
-  fault.fault_message_id = 0x20000000;
-  EXPECT_FALSE(to_command(fault).command);  // beyond 29 bits
-  fault.fault_message_id = -1;
-  EXPECT_FALSE(to_command(fault).command);
+  hil_command_t friction = command_of(hil_command_t::SET_ROAD_FRICTION);
+  friction.value = -0.1;
+  EXPECT_FALSE(to_command(friction).command);
+  friction.value = std::nan("");
+  EXPECT_FALSE(to_command(friction).command);
+
+  hil_command_t delay = fault_of(hil_command_t::FAULT_DELAY, 0x100);
+  EXPECT_FALSE(to_command(delay).command);  // a delay of nothing
+  delay.delay_ticks = -2;
+  EXPECT_FALSE(to_command(delay).command);
+
+  hil_command_t drop = fault_of(hil_command_t::FAULT_DROP, 0x100);
+  drop.count = -1;
+  EXPECT_FALSE(to_command(drop).command);
+  EXPECT_FALSE(to_command(fault_of(hil_command_t::FAULT_DROP, 0x800)).command);  // > 11 bits
+  EXPECT_TRUE(to_command(fault_of(hil_command_t::FAULT_DROP, 0x800, true)).command);
+  EXPECT_FALSE(to_command(fault_of(hil_command_t::FAULT_DROP, 0x20000000, true)).command);
+  EXPECT_FALSE(to_command(fault_of(hil_command_t::FAULT_DROP, -1, true)).command);
 }

@@ -1,6 +1,7 @@
 // Through real LCM: the publisher sends over UDP multicast (loopback only, in the
 // test's own network namespace), lcm-logger records, hil-log reads the file back.
 #include <gtest/gtest.h>
+#include <sched.h>
 #include <signal.h>
 #include <time.h>
 #include <unistd.h>
@@ -43,6 +44,22 @@ std::string url_for_port(int port) {
 // machine lose datagrams. docs/lcm.md gives lcm-logger the same option.
 std::string receiver_url(const std::string& url) { return url + "&recv_buf_size=4194304"; }
 
+// With 8 builds on 2 cores an ordinary-priority lcm-logger is starved for 100+ ms
+// at a time and its socket and LCM's ring buffer overflow: measured losses of
+// 0.3-3.9 % over 60 s. The test measures the transport, not the scheduler, so
+// when permitted (root) the publishing thread and the tools run at SCHED_FIFO 1,
+// the lowest real-time priority, as a rig would run its logger.
+bool use_lowest_realtime_priority() {
+  sched_param param{};
+  param.sched_priority = 1;
+  return sched_setscheduler(0, SCHED_FIFO, &param) == 0;
+}
+
+std::vector<std::string> tool_command(bool realtime, std::vector<std::string> argv) {
+  if (realtime) argv.insert(argv.begin(), {"chrt", "-f", "1"});
+  return argv;
+}
+
 // UDP datagrams the kernel dropped because a receive buffer was full, in this
 // network namespace (/proc/net/snmp is per namespace).
 long long udp_receive_buffer_errors() {
@@ -72,6 +89,7 @@ class LcmRoundTrip : public ::testing::Test {
     if (!why_not.empty()) GTEST_SKIP() << "no private loopback multicast: " << why_not;
     dir_ = fs::temp_directory_path() / ("hil_lcm_roundtrip_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
+    realtime_ = use_lowest_realtime_priority();
   }
   void TearDown() override {
     if (!dir_.empty()) fs::remove_all(dir_);
@@ -83,8 +101,8 @@ class LcmRoundTrip : public ::testing::Test {
   std::unique_ptr<hil::test::Subprocess> start_logger(const std::string& url,
                                                       const std::string& log) {
     auto logger = std::make_unique<hil::test::Subprocess>(
-        std::vector<std::string>{LCM_LOGGER_EXE, "--flush-interval=10", "-f",
-                                 "--lcm-url=" + receiver_url(url), log},
+        tool_command(realtime_, {LCM_LOGGER_EXE, "--flush-interval=10", "-f",
+                                 "--lcm-url=" + receiver_url(url), log}),
         log + ".out");
     lcm::LCM probe(url);
     EXPECT_TRUE(probe.good());
@@ -138,6 +156,7 @@ class LcmRoundTrip : public ::testing::Test {
   }
 
   fs::path dir_;
+  bool realtime_ = false;
 };
 
 TEST_F(LcmRoundTrip, EveryStateArrivesInOrderWithEveryField) {
@@ -189,12 +208,12 @@ TEST_F(LcmRoundTrip, EveryStateArrivesInOrderWithEveryField) {
   std::printf(
       "[ MEASURED ] %llu states published at %.1f Hz over %.1f s, %zu recorded by "
       "lcm-logger, loss %llu (%.4f %%) in %llu burst(s), longest %llu; kernel receive-buffer "
-      "drops %lld\n",
+      "drops %lld; SCHED_FIFO 1: %s\n",
       static_cast<unsigned long long>(n), rate_hz, seconds, table.rows.size(),
       static_cast<unsigned long long>(lost),
       100.0 * static_cast<double>(lost) / static_cast<double>(n),
       static_cast<unsigned long long>(loss_bursts), static_cast<unsigned long long>(longest_burst),
-      kernel_drops);
+      kernel_drops, realtime_ ? "yes" : "no (not permitted)");
   RecordProperty("kernel_receive_buffer_drops", std::to_string(kernel_drops));
   RecordProperty("states_published", std::to_string(n));
   RecordProperty("states_recorded", std::to_string(table.rows.size()));
@@ -217,8 +236,9 @@ TEST_F(LcmRoundTrip, ReplayedLogRecordsTheSameStates) {
     stop_logger(*logger, original);
   }
   auto logger = start_logger(replay_url, replayed);
-  ASSERT_EQ(hil::test::run_command({LCM_LOGPLAYER_EXE, "--lcm-url=" + replay_url, original},
-                                   path("logplayer.out"), std::chrono::seconds(60)),
+  ASSERT_EQ(hil::test::run_command(
+                tool_command(realtime_, {LCM_LOGPLAYER_EXE, "--lcm-url=" + replay_url, original}),
+                path("logplayer.out"), std::chrono::seconds(60)),
             0)
       << hil::test::read_text(path("logplayer.out"));
   stop_logger(*logger, replayed);
@@ -241,9 +261,13 @@ TEST_F(LcmRoundTrip, CommandsReachTheCallbackAndInvalidOnesAreCounted) {
   const std::string url = url_for_port(7714);
   PublisherConfig config;
   config.url = url;
-  std::vector<hil::monitor::Command> received;
-  LcmPublisher publisher(config,
-                         [&received](const hil::monitor::Command& c) { received.push_back(c); });
+  std::vector<hil::rt::Command> received;
+  bool queue_full = false;
+  LcmPublisher publisher(config, [&](const hil::rt::Command& c) {
+    if (queue_full) return false;
+    received.push_back(c);
+    return true;
+  });
   ASSERT_TRUE(publisher.lcm_available());
 
   lcm::LCM sender(url);
@@ -262,10 +286,18 @@ TEST_F(LcmRoundTrip, CommandsReachTheCallbackAndInvalidOnesAreCounted) {
     publisher.handle_commands(10);
   }
   ASSERT_EQ(received.size(), 1u);
-  EXPECT_EQ(received[0].kind, hil::monitor::CommandKind::kPause);
-  EXPECT_EQ(received[0].sequence, 7);
+  EXPECT_EQ(received[0].type, hil::rt::CommandType::kPause);
   EXPECT_EQ(publisher.counters().commands_received, 3u);
   EXPECT_EQ(publisher.counters().commands_rejected, 2u);
+
+  // A valid command the loop cannot take (its queue is full) is counted, not lost silently.
+  queue_full = true;
+  sender.publish("HIL_COMMAND", &pause);
+  for (int i = 0; i < 200 && publisher.counters().commands_received < 4; ++i) {
+    publisher.handle_commands(10);
+  }
+  EXPECT_EQ(received.size(), 1u);
+  EXPECT_EQ(publisher.counters().commands_rejected, 3u);
 }
 
 TEST(LcmPublisherFailure, SurvivesAnUrlThatCannotBeCreated) {

@@ -75,6 +75,13 @@ TEST(StatsMessage, PercentilesHistogramAndCountersFromTheSnapshot) {
   snapshot.loop.latency_min_ns = 12'100;
   snapshot.loop.latency_max_ns = 1'500'000;
   snapshot.rx.checksum_errors = 3;
+  snapshot.rx.out_of_range = 9;
+  snapshot.rx.fault_dropped = 10;
+  snapshot.commands_applied = 11;
+  snapshot.commands_rejected = 12;
+  snapshot.model_rejected_steps = 13;
+  snapshot.frames_mirror_dropped = 14;
+  snapshot.sim_state = hil::rt::SimState::kEcuTimeout;
   snapshot.rx.counter_errors = 4;
   snapshot.rx.wrong_length = 5;
   snapshot.rx.unknown_id = 6;
@@ -102,6 +109,13 @@ TEST(StatsMessage, PercentilesHistogramAndCountersFromTheSnapshot) {
   EXPECT_EQ(message.timeouts, 7);
   EXPECT_EQ(message.bus_state, hil::hil_stats_t::BUS_BUS_OFF);
   EXPECT_EQ(message.bus_rx_dropped_by_kernel, 8);
+  EXPECT_EQ(message.rejected_out_of_range, 9);
+  EXPECT_EQ(message.fault_dropped, 10);
+  EXPECT_EQ(message.commands_applied, 11);
+  EXPECT_EQ(message.commands_rejected, 12);
+  EXPECT_EQ(message.model_rejected_steps, 13);
+  EXPECT_EQ(message.frames_mirror_dropped, 14);
+  EXPECT_EQ(message.sim_state, hil::hil_state_t::SIM_ECU_TIMEOUT);
   EXPECT_EQ(message.monitor_states_published, 41);
   EXPECT_EQ(message.monitor_states_not_seen, 2);
   // The histogram survives the wire.
@@ -121,17 +135,20 @@ TEST(StatsMessage, HistogramBinsSaturateInsteadOfWrapping) {
 }
 
 TEST(CanFrameMessage, CarriesDirectionTimestampAndPayload) {
-  hil::can::Frame frame;
+  hil::rt::FrameRecord record;
+  record.direction = hil::rt::FrameDirection::kSent;
+  record.timestamp_ns = 1'700'000'000'123'456'789;
+  hil::can::Frame& frame = record.frame;
   frame.id = 0x18DAF110;
   frame.extended = true;
   frame.fd = true;
   frame.brs = true;
   frame.len = 12;
   for (std::uint8_t i = 0; i < 12; ++i) frame.data[i] = static_cast<std::uint8_t>(0xA0 + i);
-  frame.data[12] = 0xFF;  // beyond len: must not appear
-  frame.timestamp_ns = 1'700'000'000'123'456'789;
+  frame.data[12] = 0xFF;   // beyond len: must not appear
+  frame.timestamp_ns = 5;  // the record's time stamp is the one that counts
   hil::hil_can_frame_t message{};
-  hil::monitor::fill_can_frame_message(frame, hil::monitor::FrameDirection::kSent, 77, message);
+  hil::monitor::fill_can_frame_message(record, 77, message);
   EXPECT_EQ(message.direction, hil::hil_can_frame_t::TX);
   EXPECT_EQ(message.id, 0x18DAF110);
   EXPECT_EQ(message.timestamp_ns, 1'700'000'000'123'456'789);

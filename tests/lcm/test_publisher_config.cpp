@@ -44,7 +44,10 @@ TEST(PublisherConfig, OutOfRangeConfigurationIsRejected) {
 TEST(PublisherWithoutLcm, KeepsCountingAndNeverBlocks) {
   PublisherConfig c = config(1e-3, 1000);
   int commands = 0;
-  LcmPublisher publisher(c, [&commands](const hil::monitor::Command&) { ++commands; });
+  LcmPublisher publisher(c, [&commands](const hil::rt::Command&) {
+    ++commands;
+    return true;
+  });
   EXPECT_FALSE(publisher.lcm_available());
   for (const std::uint64_t tick : {0u, 1u, 2u, 5u, 5u}) {  // 3 and 4 never seen, 5 twice
     publisher.publish(hil::test::make_snapshot(tick));
@@ -56,7 +59,7 @@ TEST(PublisherWithoutLcm, KeepsCountingAndNeverBlocks) {
   EXPECT_EQ(counters.not_published, 4u + 1u);  // four states, the first stats
   EXPECT_EQ(counters.publish_errors, 0u);
 
-  publisher.publish_frame(hil::can::Frame{}, hil::monitor::FrameDirection::kReceived, 5);
+  publisher.publish_frame(hil::rt::FrameRecord{}, 5);
   EXPECT_EQ(counters.not_published, 5u) << "HIL_CAN is off by default";
 
   EXPECT_EQ(publisher.handle_commands(0), 0);

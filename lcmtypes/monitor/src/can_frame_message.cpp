@@ -4,12 +4,13 @@
 
 namespace hil::monitor {
 
-void fill_can_frame_message(const can::Frame& frame, FrameDirection direction, std::uint64_t tick,
+void fill_can_frame_message(const rt::FrameRecord& record, std::uint64_t tick,
                             hil::hil_can_frame_t& message) {
-  message.timestamp_ns = frame.timestamp_ns;
+  const can::Frame& frame = record.frame;
+  message.timestamp_ns = record.timestamp_ns;
   message.tick = static_cast<std::int64_t>(tick);
-  message.direction =
-      direction == FrameDirection::kReceived ? hil::hil_can_frame_t::RX : hil::hil_can_frame_t::TX;
+  message.direction = record.direction == rt::FrameDirection::kReceived ? hil::hil_can_frame_t::RX
+                                                                        : hil::hil_can_frame_t::TX;
   message.id = static_cast<std::int32_t>(frame.id & can::kMaxExtendedId);
   message.extended = frame.extended ? 1 : 0;
   message.fd = frame.fd ? 1 : 0;

@@ -14,6 +14,7 @@
 #include "hil/hil_command_t.hpp"
 #include "hil/hil_state_t.hpp"
 #include "hil/hil_stats_t.hpp"
+#include "hil/monitor/can_frame_message.hpp"
 #include "hil/monitor/command_message.hpp"
 #include "hil/monitor/state_message.hpp"
 #include "hil/monitor/stats_message.hpp"
@@ -141,10 +142,9 @@ void LcmPublisher::publish_stats(const rt::Snapshot& snapshot) {
   }
 }
 
-void LcmPublisher::publish_frame(const can::Frame& frame, FrameDirection direction,
-                                 std::uint64_t tick) {
+void LcmPublisher::publish_frame(const rt::FrameRecord& record, std::uint64_t tick) {
   if (!config_.publish_can) return;
-  fill_can_frame_message(frame, direction, tick, lcm_->frame);
+  fill_can_frame_message(record, tick, lcm_->frame);
   if (!counters_.lcm_available) {
     ++counters_.not_published;
   } else if (publish_result(kCanChannel, encode_and_publish(lcm_->lcm, lcm_->buffer, kCanChannel,
@@ -194,7 +194,13 @@ void LcmPublisher::dispatch_command(const void* data, std::size_t size) {
                  static_cast<long long>(message.sequence), result.error.c_str());
     return;
   }
-  if (on_command_) on_command_(*result.command);
+  if (on_command_ && !on_command_(*result.command)) {
+    ++counters_.commands_rejected;
+    std::fprintf(stderr,
+                 "hil-monitor: HIL_COMMAND sequence %lld (%s) dropped: the loop's "
+                 "command queue is full\n",
+                 static_cast<long long>(message.sequence), rt::to_string(result.command->type));
+  }
 }
 
 }  // namespace hil::monitor

@@ -27,6 +27,7 @@ void fill_state_message(const rt::Snapshot& snapshot, hil::hil_state_t& message)
   message.wall_time_ns = snapshot.wall_time_ns;
   message.monotonic_ns = snapshot.monotonic_ns;
   message.paused = snapshot.paused ? 1 : 0;
+  message.sim_state = static_cast<std::int8_t>(snapshot.sim_state);
 
   copy_per_wheel(snapshot.received.steer_angle_rad, message.received_steer_angle_rad);
   copy_per_wheel(snapshot.received.drive_torque_Nm, message.received_drive_torque_Nm);
@@ -35,6 +36,8 @@ void fill_state_message(const rt::Snapshot& snapshot, hil::hil_state_t& message)
   copy_per_wheel(snapshot.commanded.drive_torque_Nm, message.commanded_drive_torque_Nm);
   copy_per_wheel(snapshot.commanded.brake_torque_Nm, message.commanded_brake_torque_Nm);
   message.inputs_timed_out = static_cast<std::int32_t>(snapshot.rx.inputs_timed_out);
+  message.input_count = static_cast<std::int32_t>(snapshot.input_count);
+  std::copy(snapshot.input_age_ns.begin(), snapshot.input_age_ns.end(), message.input_age_ns);
 
   const model::VehicleOutputs& out = snapshot.outputs;
   copy_vector(out.position_earth_m, message.position_earth_m);

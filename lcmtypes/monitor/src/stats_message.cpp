@@ -45,6 +45,7 @@ void fill_stats_message(const rt::Snapshot& snapshot, const MonitorCounters& mon
   message.sim_time_s = snapshot.sim_time_s;
   message.wall_time_ns = snapshot.wall_time_ns;
   message.paused = snapshot.paused ? 1 : 0;
+  message.sim_state = static_cast<std::int8_t>(snapshot.sim_state);
 
   message.ticks = as_i64(loop.ticks);
   message.missed_ticks = as_i64(loop.missed_ticks);
@@ -71,6 +72,10 @@ void fill_stats_message(const rt::Snapshot& snapshot, const MonitorCounters& mon
   message.rejected_checksum = as_i64(rx.checksum_errors);
   message.rejected_counter = as_i64(rx.counter_errors);
   message.rejected_non_finite = as_i64(rx.non_finite);
+  message.rejected_out_of_range = as_i64(rx.out_of_range);
+  message.ignored = as_i64(rx.ignored);
+  message.send_failed = as_i64(rx.send_failed);
+  message.fault_dropped = as_i64(rx.fault_dropped);
   message.saturated_out = as_i64(rx.saturated_out);
   message.timeouts = as_i64(rx.timeouts);
   message.inputs_timed_out = static_cast<std::int32_t>(rx.inputs_timed_out);
@@ -93,6 +98,11 @@ void fill_stats_message(const rt::Snapshot& snapshot, const MonitorCounters& mon
   message.bus_err_lost_arbitration = as_i64(bus.err_lost_arbitration);
   message.bus_err_restarted = as_i64(bus.err_restarted);
   message.bus_err_other = as_i64(bus.err_other);
+
+  message.commands_applied = as_i64(snapshot.commands_applied);
+  message.commands_rejected = as_i64(snapshot.commands_rejected);
+  message.model_rejected_steps = as_i64(snapshot.model_rejected_steps);
+  message.frames_mirror_dropped = as_i64(snapshot.frames_mirror_dropped);
 
   message.monitor_states_published = as_i64(monitor.states_published);
   message.monitor_states_not_seen = as_i64(monitor.states_not_seen);

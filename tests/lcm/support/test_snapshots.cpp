@@ -49,6 +49,11 @@ rt::Snapshot make_snapshot(std::uint64_t tick, std::int64_t period_ns) {
   s.outputs.speed_over_ground_mps = value_for(tick, f++);
   s.outputs.time_s = s.sim_time_s;
   s.rx.inputs_timed_out = static_cast<std::uint32_t>(tick % 5);
+  s.sim_state = static_cast<rt::SimState>(tick % 5);
+  s.input_count = 3;
+  for (std::size_t i = 0; i < rt::kMaxInputMessages; ++i) {
+    s.input_age_ns[i] = i < s.input_count ? static_cast<std::int64_t>(tick * 10 + i) : -1;
+  }
   s.loop.ticks = tick + 1;
   s.loop.latency_last_ns = 10'000 + static_cast<std::int64_t>(tick % 97) * 100;
   s.loop.compute_last_ns = 3'000 + static_cast<std::int64_t>(tick % 13);
@@ -65,6 +70,15 @@ std::vector<std::pair<std::string, SnapshotField>> expected_state_columns() {
   c.emplace_back("monotonic_ns",
                  [](const rt::Snapshot& s) { return static_cast<long double>(s.monotonic_ns); });
   c.emplace_back("paused", [](const rt::Snapshot& s) { return s.paused ? 1.0L : 0.0L; });
+  c.emplace_back("sim_state",
+                 [](const rt::Snapshot& s) { return static_cast<long double>(s.sim_state); });
+  c.emplace_back("input_count",
+                 [](const rt::Snapshot& s) { return static_cast<long double>(s.input_count); });
+  for (std::size_t i = 0; i < rt::kMaxInputMessages; ++i) {
+    c.emplace_back("input_age_ns_" + std::to_string(i), [i](const rt::Snapshot& s) {
+      return static_cast<long double>(s.input_age_ns[i]);
+    });
+  }
   const std::array<const char*, 4> wheels = {"fl", "fr", "rl", "rr"};
   for (std::size_t w = 0; w < 4; ++w) {
     const std::string x = std::string("_") + wheels[w];

@@ -45,6 +45,13 @@ class Table final : public MessageColumns {
                  [field, i](const Message& m) { return as_value((m.*field)[i]); });
     }
   }
+  template <typename Field, std::size_t N>
+  void add_indexed(const std::string& name, Field (Message::*field)[N]) {
+    for (std::size_t i = 0; i < N; ++i) {
+      add_getter(name + "_" + std::to_string(i),
+                 [field, i](const Message& m) { return as_value((m.*field)[i]); });
+    }
+  }
   void add_getter(std::string name, Getter getter) {
     names_.push_back(std::move(name));
     getters_.push_back(std::move(getter));
@@ -90,6 +97,7 @@ std::unique_ptr<MessageColumns> state_columns() {
   t->add("wall_time_ns", &M::wall_time_ns);
   t->add("monotonic_ns", &M::monotonic_ns);
   t->add("paused", &M::paused);
+  t->add("sim_state", &M::sim_state);
   t->add_array("received_steer_angle_rad", &M::received_steer_angle_rad, kWheels);
   t->add_array("received_drive_torque_Nm", &M::received_drive_torque_Nm, kWheels);
   t->add_array("received_brake_torque_Nm", &M::received_brake_torque_Nm, kWheels);
@@ -97,6 +105,8 @@ std::unique_ptr<MessageColumns> state_columns() {
   t->add_array("commanded_drive_torque_Nm", &M::commanded_drive_torque_Nm, kWheels);
   t->add_array("commanded_brake_torque_Nm", &M::commanded_brake_torque_Nm, kWheels);
   t->add("inputs_timed_out", &M::inputs_timed_out);
+  t->add("input_count", &M::input_count);
+  t->add_indexed("input_age_ns", &M::input_age_ns);
   t->add_array("position_earth_m", &M::position_earth_m, kAxes);
   t->add_array("velocity_body_mps", &M::velocity_body_mps, kAxes);
   t->add_array("angular_rate_body_radps", &M::angular_rate_body_radps, kAxes);
@@ -126,6 +136,7 @@ std::unique_ptr<MessageColumns> stats_columns() {
   t->add("sim_time_s", &M::sim_time_s);
   t->add("wall_time_ns", &M::wall_time_ns);
   t->add("paused", &M::paused);
+  t->add("sim_state", &M::sim_state);
   t->add("ticks", &M::ticks);
   t->add("missed_ticks", &M::missed_ticks);
   t->add("consecutive_misses", &M::consecutive_misses);
@@ -145,6 +156,10 @@ std::unique_ptr<MessageColumns> stats_columns() {
   t->add("rejected_checksum", &M::rejected_checksum);
   t->add("rejected_counter", &M::rejected_counter);
   t->add("rejected_non_finite", &M::rejected_non_finite);
+  t->add("rejected_out_of_range", &M::rejected_out_of_range);
+  t->add("ignored", &M::ignored);
+  t->add("send_failed", &M::send_failed);
+  t->add("fault_dropped", &M::fault_dropped);
   t->add("saturated_out", &M::saturated_out);
   t->add("timeouts", &M::timeouts);
   t->add("inputs_timed_out", &M::inputs_timed_out);
@@ -165,6 +180,10 @@ std::unique_ptr<MessageColumns> stats_columns() {
   t->add("bus_err_lost_arbitration", &M::bus_err_lost_arbitration);
   t->add("bus_err_restarted", &M::bus_err_restarted);
   t->add("bus_err_other", &M::bus_err_other);
+  t->add("commands_applied", &M::commands_applied);
+  t->add("commands_rejected", &M::commands_rejected);
+  t->add("model_rejected_steps", &M::model_rejected_steps);
+  t->add("frames_mirror_dropped", &M::frames_mirror_dropped);
   t->add("monitor_states_published", &M::monitor_states_published);
   t->add("monitor_states_not_seen", &M::monitor_states_not_seen);
   t->add("monitor_publish_errors", &M::monitor_publish_errors);

@@ -2,7 +2,8 @@
 // The hil LCM types as tables of named columns, for CSV export and plots.
 // Column names are the LCM field names; array elements get a suffix: _fl _fr
 // _rl _rr for per-wheel arrays, _x _y _z for vectors, _roll _pitch _yaw for
-// euler_rad. hil_stats_t's latency histogram is not a column (see latency_histogram()).
+// euler_rad, _0.._31 for input_age_ns. hil_stats_t's latency histogram is not a column (see
+// latency_histogram()).
 #include <cstdint>
 #include <memory>
 #include <ostream>

@@ -101,14 +101,17 @@ void print_latency_from_stats(const hil::hil_stats_t& s, std::ostream& out) {
   std::snprintf(line, sizeof line,
                 "  frames in %" PRId64 ", out %" PRId64 "; rejected: unknown id %" PRId64
                 ", wrong length %" PRId64 ", checksum %" PRId64 ", counter %" PRId64
-                ", non-finite %" PRId64 "\n",
+                ", non-finite %" PRId64 ", out of range %" PRId64 "; ignored %" PRId64 "\n",
                 s.frames_in, s.frames_out, s.rejected_unknown_id, s.rejected_wrong_length,
-                s.rejected_checksum, s.rejected_counter, s.rejected_non_finite);
+                s.rejected_checksum, s.rejected_counter, s.rejected_non_finite,
+                s.rejected_out_of_range, s.ignored);
   out << line;
   std::snprintf(line, sizeof line,
                 "  input timeouts %" PRId64
-                " (in timeout now: mask 0x%x), saturated outputs %" PRId64 "\n",
-                s.timeouts, static_cast<unsigned>(s.inputs_timed_out), s.saturated_out);
+                " (in timeout now: mask 0x%x), saturated outputs %" PRId64 ", send failed %" PRId64
+                ", withheld by fault injection %" PRId64 "\n",
+                s.timeouts, static_cast<unsigned>(s.inputs_timed_out), s.saturated_out,
+                s.send_failed, s.fault_dropped);
   out << line;
   static constexpr const char* kBusStates[] = {"up", "down", "gone", "error-passive", "bus-off"};
   const char* bus = s.bus_state >= 0 && s.bus_state < 5 ? kBusStates[s.bus_state] : "unknown";
@@ -117,6 +120,14 @@ void print_latency_from_stats(const hil::hil_stats_t& s, std::ostream& out) {
                 ", tx dropped %" PRId64 ", reconnects %" PRId64 ", bus-off %" PRId64 "\n",
                 bus, s.bus_rx_frames, s.bus_tx_frames, s.bus_rx_dropped_by_kernel, s.bus_tx_dropped,
                 s.bus_reconnects, s.bus_err_bus_off);
+  out << line;
+  static constexpr const char* kSimStates[] = {"init", "running", "paused", "fault", "ecu-timeout"};
+  std::snprintf(line, sizeof line,
+                "  sim state %s; commands applied %" PRId64 ", rejected by the loop %" PRId64
+                "; model rejected steps %" PRId64 "; HIL_CAN mirror dropped %" PRId64 "\n",
+                s.sim_state >= 0 && s.sim_state < 5 ? kSimStates[s.sim_state] : "unknown",
+                s.commands_applied, s.commands_rejected, s.model_rejected_steps,
+                s.frames_mirror_dropped);
   out << line;
   std::snprintf(line, sizeof line,
                 "  monitor: states published %" PRId64 ", not seen %" PRId64

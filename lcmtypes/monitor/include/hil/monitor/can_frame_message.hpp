@@ -1,15 +1,13 @@
 #pragma once
-// can::Frame -> HIL_CAN message.
+// A frame the engine received or sent (rt's HIL_CAN mirror) -> HIL_CAN message.
 #include <cstdint>
 
-#include "hil/can/frame.hpp"
 #include "hil/hil_can_frame_t.hpp"
+#include "hil/rt/frame_record.hpp"
 
 namespace hil::monitor {
 
-enum class FrameDirection : std::uint8_t { kReceived, kSent };
-
-void fill_can_frame_message(const can::Frame& frame, FrameDirection direction, std::uint64_t tick,
+void fill_can_frame_message(const rt::FrameRecord& record, std::uint64_t tick,
                             hil::hil_can_frame_t& message);
 
 }  // namespace hil::monitor

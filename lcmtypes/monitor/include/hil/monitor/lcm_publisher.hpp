@@ -9,11 +9,10 @@
 #include <memory>
 #include <string>
 
-#include "hil/can/frame.hpp"
-#include "hil/monitor/can_frame_message.hpp"
 #include "hil/monitor/channels.hpp"
-#include "hil/monitor/command.hpp"
 #include "hil/monitor/monitor_counters.hpp"
+#include "hil/rt/command.hpp"
+#include "hil/rt/frame_record.hpp"
 #include "hil/rt/snapshot.hpp"
 
 namespace hil::monitor {
@@ -34,7 +33,9 @@ struct PublisherConfig {
 
 class LcmPublisher {
  public:
-  using CommandHandler = std::function<void(const Command&)>;
+  // Takes a valid command to the loop; false: it could not (queue full), and the
+  // command is counted as rejected.
+  using CommandHandler = std::function<bool(const rt::Command&)>;
 
   // Throws std::invalid_argument for a configuration out of range (before any LCM).
   LcmPublisher(PublisherConfig config, CommandHandler on_command);
@@ -50,7 +51,8 @@ class LcmPublisher {
   void publish(const rt::Snapshot& snapshot);
   // HIL_STATS now, whatever the rate (e.g. the final statistics at shutdown).
   void publish_stats(const rt::Snapshot& snapshot);
-  void publish_frame(const can::Frame& frame, FrameDirection direction, std::uint64_t tick);
+  // One HIL_CAN message (when publish_can), e.g. for each record of rt's FrameRing.
+  void publish_frame(const rt::FrameRecord& record, std::uint64_t tick);
 
   // Waits up to timeout_ms for HIL_COMMAND messages, then dispatches all that are
   // queued; returns how many valid commands went to the callback. Without LCM it
