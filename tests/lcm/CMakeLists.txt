@@ -33,3 +33,9 @@ hil_gtest(NAME test_lcm_log_file
 hil_gtest(NAME test_lcm_roundtrip
   SOURCES test_lcm_roundtrip.cpp
   LIBS hil_monitor hil_log_reader hil_lcm_test_support)
+
+# The loop's p99 wake-up latency with the publisher at 1 kHz vs without (10 s).
+hil_gtest(NAME test_lcm_publisher_timing
+  SOURCES test_publisher_timing.cpp
+  LIBS hil_monitor hil_lcm_test_support
+  LABELS timing)
