@@ -83,7 +83,7 @@ def latency_plot(state, bins, counts, out_dir):
     fig, ax = plt.subplots(figsize=(10, 4))
     if sum(counts) > 0:
         last = max(i for i, c in enumerate(counts) if c > 0)
-        ax.bar(bins[: last + 1], counts[: last + 1], width=1.0)
+        ax.bar(bins[: last + 1], counts[: last + 1], width=1.0, align="edge")  # bin i: [i, i+1) us
         source = "HIL_STATS histogram, %d ticks (last bin = overflow)" % sum(counts)
     else:
         samples = [v / 1000.0 for v in state.get("latency_ns", [])]
