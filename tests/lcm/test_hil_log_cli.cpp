@@ -132,6 +132,27 @@ TEST_F(HilLogCli, SummaryReportsCountsPercentilesAndMisses) {
   EXPECT_NE(summary.find("checksum 4"), std::string::npos) << summary;
 }
 
+TEST_F(HilLogCli, SummaryFindsMissingStatesAndTheGap) {
+  // 100 ticks at 1 ms with ticks 40..49 never published: one 11 ms interval.
+  const std::string gappy = (dir_ / "gappy.lcmlog").string();
+  lcm_eventlog_t* log = lcm_eventlog_create(gappy.c_str(), "w");
+  ASSERT_NE(log, nullptr);
+  for (int tick = 0; tick < 100; ++tick) {
+    if (tick >= 40 && tick < 50) continue;
+    hil::hil_state_t state{};
+    hil::monitor::fill_state_message(hil::test::make_snapshot(static_cast<std::uint64_t>(tick)),
+                                     state);
+    write(log, "HIL_STATE", state, tick);
+  }
+  lcm_eventlog_destroy(log);
+  ASSERT_EQ(hil_log({"summary", gappy}, "gappy.txt"), 0) << text("gappy.txt");
+  const std::string summary = text("gappy.txt");
+  EXPECT_NE(summary.find("90 states, 10 missing, 0 out of order"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("1 gap(s) > 3x median"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("gap of 11.000 ms ending at t = 0.050000 s"), std::string::npos)
+      << summary;
+}
+
 TEST_F(HilLogCli, TruncatedLogReportsTheOffsetAndExportsTheValidStates) {
   const std::uint64_t cut = offsets_[150] + 40;  // inside state 150
   fs::resize_file(log_, cut);

@@ -257,6 +257,49 @@ TEST_F(LcmRoundTrip, ReplayedLogRecordsTheSameStates) {
   }
 }
 
+TEST_F(LcmRoundTrip, FramesAreRecordedOnHilCanWithDirectionAndPayload) {
+  const std::string url = url_for_port(7717);
+  const std::string log = path("frames.lcmlog");
+  auto logger = start_logger(url, log);
+  PublisherConfig config;
+  config.url = url;
+  config.publish_can = true;
+  LcmPublisher publisher(config, nullptr);
+  constexpr int kFrames = 200;
+  for (int i = 0; i < kFrames; ++i) {
+    hil::rt::FrameRecord record;
+    record.direction = i % 2 ? hil::rt::FrameDirection::kSent : hil::rt::FrameDirection::kReceived;
+    record.timestamp_ns = 1'700'000'000'000'000'000 + i;
+    record.frame.id = 0x100 + static_cast<std::uint32_t>(i % 4);
+    record.frame.len = 8;
+    for (std::uint8_t b = 0; b < 8; ++b) {
+      record.frame.data[b] = static_cast<std::uint8_t>(i + b);
+    }
+    publisher.publish_frame(record, static_cast<std::uint64_t>(i / 2));
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  stop_logger(*logger, log);
+  EXPECT_EQ(publisher.counters().frames_published, static_cast<std::uint64_t>(kFrames));
+
+  const std::string csv = log + ".csv";
+  ASSERT_EQ(hil::test::run_command({HIL_LOG_EXE, "csv", log, "--channel", "HIL_CAN", "--fields",
+                                    "timestamp_ns,tick,direction,id,len,data", "-o", csv},
+                                   csv + ".out"),
+            0)
+      << hil::test::read_text(csv + ".out");
+  const hil::test::CsvTable table = hil::test::read_csv(csv);
+  ASSERT_EQ(table.rows.size(), static_cast<std::size_t>(kFrames));
+  for (int i = 0; i < kFrames; ++i) {
+    const auto& row = table.rows[static_cast<std::size_t>(i)];
+    char payload[17];
+    for (int b = 0; b < 8; ++b) std::snprintf(payload + 2 * b, 3, "%02X", (i + b) & 0xFF);
+    EXPECT_EQ(row, (std::vector<std::string>{std::to_string(1'700'000'000'000'000'000 + i),
+                                             std::to_string(i / 2), std::to_string(i % 2),
+                                             std::to_string(0x100 + i % 4), "8", payload}))
+        << "frame " << i;
+  }
+}
+
 TEST_F(LcmRoundTrip, CommandsReachTheCallbackAndInvalidOnesAreCounted) {
   const std::string url = url_for_port(7714);
   PublisherConfig config;
