@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <stdexcept>
 
 #include "subprocess.hpp"
 
@@ -18,12 +19,16 @@ std::string isolate_network(MulticastRoute route) {
     return std::string("cannot create a network namespace: ") + std::strerror(errno);
   }
   const std::string log = "/dev/null";
-  if (run_command({"ip", "link", "set", "lo", "up"}, log) != 0) {
-    return "'ip link set lo up' failed in the test's network namespace";
-  }
-  if (route == MulticastRoute::kLoopback &&
-      run_command({"ip", "route", "add", "224.0.0.0/4", "dev", "lo"}, log) != 0) {
-    return "'ip route add 224.0.0.0/4 dev lo' failed in the test's network namespace";
+  try {
+    if (run_command({"ip", "link", "set", "lo", "up"}, log) != 0) {
+      return "'ip link set lo up' failed in the test's network namespace";
+    }
+    if (route == MulticastRoute::kLoopback &&
+        run_command({"ip", "route", "add", "224.0.0.0/4", "dev", "lo"}, log) != 0) {
+      return "'ip route add 224.0.0.0/4 dev lo' failed in the test's network namespace";
+    }
+  } catch (const std::exception& e) {
+    return std::string("cannot run ip (iproute2): ") + e.what();
   }
   return {};
 }
