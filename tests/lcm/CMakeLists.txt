@@ -30,9 +30,17 @@ hil_gtest(NAME test_lcm_log_file
 
 # Real LCM on loopback multicast; HIL_LCM_ROUNDTRIP_S sets the round trip's
 # length (default 5 s; the issue's acceptance run is 60 s).
-hil_gtest(NAME test_lcm_roundtrip
-  SOURCES test_lcm_roundtrip.cpp
-  LIBS hil_monitor hil_log_reader hil_lcm_test_support)
+# RUN_SERIAL: a test running beside it at a higher real-time priority (the rt
+# loop tests) starves lcm-logger and loses states that the transport did not;
+# hence hil_gtest's steps spelled out here with that one property added.
+add_executable(test_lcm_roundtrip test_lcm_roundtrip.cpp)
+hil_warnings(test_lcm_roundtrip)
+target_link_libraries(test_lcm_roundtrip PRIVATE hil_monitor hil_log_reader hil_lcm_test_support
+                      GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_lcm_roundtrip
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  PROPERTIES LABELS unit RUN_SERIAL TRUE ENVIRONMENT "HIL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+  DISCOVERY_TIMEOUT 60)
 
 # The loop's p99 wake-up latency with the publisher at 1 kHz vs without (10 s).
 hil_gtest(NAME test_lcm_publisher_timing
