@@ -21,13 +21,28 @@ constexpr double kMaxStepS = 0.1;  // longer step() calls are rejected (a stalle
 constexpr int kMaxSubsteps = 4096;
 // RK4's stability interval on the negative real axis is h*lambda < 2.785; keep a margin.
 constexpr double kStableStepLambda = 2.0;
-// The Magic Formula's slope can exceed B*C*D near zero slip when E < 0 (up to (1 - E) times);
-// this bounds the stiffness estimate for any E >= -1.
-constexpr double kSlopeMargin = 2.0;
+// Safety factor on the sampled largest slope of the Magic Formula.
+constexpr double kSlopeMargin = 1.1;
 
 double magic_formula(const MagicFormulaCoefficients& c, double peak_N, double slip) {
   const double bx = c.B * slip;
   return peak_N * std::sin(c.C * std::atan(bx - c.E * (bx - std::atan(bx))));
+}
+
+// Largest slope dF/dx of the Magic Formula relative to B C D (its slope at zero). It can
+// exceed 1 for E < 0; sampled once, densely, over the range where the curve rises.
+double largest_relative_slope(const MagicFormulaCoefficients& c) {
+  const double x_end = 20.0 / std::abs(c.B);
+  const int samples = 4000;
+  const double dx = x_end / samples;
+  const MagicFormulaCoefficients unit{c.B, c.C, 1.0, c.E};
+  double largest = 1.0;
+  for (int k = 0; k < samples; ++k) {
+    const double x = k * dx;
+    const double slope = (magic_formula(unit, 1.0, x + dx) - magic_formula(unit, 1.0, x)) / dx;
+    largest = std::max(largest, slope / std::abs(c.B * c.C));
+  }
+  return largest;
 }
 
 bool finite(const PerWheel& values) {
@@ -96,6 +111,8 @@ SevenDofModel::SevenDofModel(const SevenDofParams& params) : params_(params) {
       lateral_transfer_[i] = -side * (1 - front_share) * hg / p.track_m;
     }
   }
+  longitudinal_slope_factor_ = largest_relative_slope(p.longitudinal);
+  lateral_slope_factor_ = largest_relative_slope(p.lateral);
   reset(InitialCondition{});
 }
 
@@ -118,6 +135,7 @@ void SevenDofModel::set_road_friction(double scale) {
     return;
   }
   road_friction_ = scale;
+  output_forces_valid_ = false;
 }
 
 SevenDofModel::WheelCommand SevenDofModel::map_inputs(const VehicleInputs& in,
@@ -138,8 +156,13 @@ SevenDofModel::WheelCommand SevenDofModel::map_inputs(const VehicleInputs& in,
   }
   for (std::size_t i = 0; i < wheel_count_; ++i) {
     cmd.steer_rad[i] = steer[i];
-    cmd.cos_steer[i] = std::cos(steer[i]);
-    cmd.sin_steer[i] = std::sin(steer[i]);
+    if (output_forces_valid_ && steer[i] == output_steer_rad_[i]) {
+      cmd.cos_steer[i] = output_cos_steer_[i];
+      cmd.sin_steer[i] = output_sin_steer_[i];
+    } else {
+      cmd.cos_steer[i] = std::cos(steer[i]);
+      cmd.sin_steer[i] = std::sin(steer[i]);
+    }
     double torque = std::clamp(drive[i], -max_torque[i], max_torque[i]);
     const double omega = std::abs(x[kOmega0 + static_cast<int>(i)]);
     // Power limit at the wheel speed of the start of the step (the motor controller's sample).
@@ -265,6 +288,8 @@ int SevenDofModel::substeps_needed(const StateVector& x, const WheelCommand& cmd
   double wheel_lambda = 0.0;
   double body_lambda = 0.0;
   const double stiffness_per_load = kSlopeMargin * road_friction_ / p.tire_nominal_load_N;
+  const double longitudinal_slope = stiffness_per_load * longitudinal_slope_factor_;
+  const double lateral_slope = stiffness_per_load * lateral_slope_factor_;
   for (std::size_t i = 0; i < wheel_count_; ++i) {
     const double Fz = std::max(
         0.0, static_load_N_[i] + p.mass_kg * (longitudinal_transfer_[i] * load_transfer_accel_.x() +
@@ -275,8 +300,8 @@ int SevenDofModel::substeps_needed(const StateVector& x, const WheelCommand& cmd
     const double v_kappa = std::max({std::abs(rim_speed), std::abs(vx_w), p.low_speed_mps});
     const double v_alpha = std::max(std::abs(vx_w), p.low_speed_mps);
     const double Kx = std::abs(p.longitudinal.B * p.longitudinal.C * p.longitudinal.D_N) * Fz *
-                      stiffness_per_load;
-    const double Ky = std::abs(p.lateral.B * p.lateral.C * p.lateral.D_N) * Fz * stiffness_per_load;
+                      longitudinal_slope;
+    const double Ky = std::abs(p.lateral.B * p.lateral.C * p.lateral.D_N) * Fz * lateral_slope;
     wheel_lambda = std::max(wheel_lambda, Kx * p.rolling_radius_m * p.wheel_radius_m /
                                               (p.wheel_inertia_kgm2 * v_kappa));
     body_lambda += Kx / (p.mass_kg * v_kappa) + Ky / (p.mass_kg * v_alpha) +
@@ -308,7 +333,10 @@ StepStatus SevenDofModel::step(const VehicleInputs& inputs, double dt_s) {
     // each wheel's friction torque (a sign flip inside the stages would let RK4 balance the
     // brake against itself and freeze a spinning wheel).
     const FrictionDirection friction = friction_direction(x);
-    const TireForces f1 = tire_forces(x, cmd, load_accel);
+    // The outputs' evaluation at the end of the previous step is this first stage when the
+    // steering (the only input the tire forces depend on) is unchanged.
+    const bool reuse = sub == 0 && output_forces_valid_ && cmd.steer_rad == output_steer_rad_;
+    const TireForces f1 = reuse ? output_forces_ : tire_forces(x, cmd, load_accel);
     const StateVector k1 = derivative(x, cmd, f1, friction);
     const StateVector x2 = x + 0.5 * h * k1;
     const TireForces f2 = tire_forces(x2, cmd, load_accel);
@@ -344,7 +372,12 @@ StepStatus SevenDofModel::step(const VehicleInputs& inputs, double dt_s) {
 }
 
 void SevenDofModel::update_outputs(const WheelCommand& cmd) {
-  const TireForces f = tire_forces(x_, cmd, load_transfer_accel_);
+  output_forces_ = tire_forces(x_, cmd, load_transfer_accel_);
+  output_steer_rad_ = cmd.steer_rad;
+  output_cos_steer_ = cmd.cos_steer;
+  output_sin_steer_ = cmd.sin_steer;
+  output_forces_valid_ = true;
+  const TireForces& f = output_forces_;
   const StateVector dx = derivative(x_, cmd, f, friction_direction(x_));
   VehicleOutputs& o = outputs_;
   const double r = x_[kYawRate];

@@ -104,6 +104,15 @@ class SevenDofModel final : public VehicleModel {
   std::uint64_t rejected_steps_ = 0;
   int last_substeps_ = 0;
   VehicleOutputs outputs_;
+  double longitudinal_slope_factor_ = 1.0;  // largest Magic Formula slope / (B C D)
+  double lateral_slope_factor_ = 1.0;
+  // The tire forces of the outputs (state after the last step), reused as the next step's
+  // first RK4 stage when the steering is unchanged.
+  TireForces output_forces_;
+  PerWheel output_steer_rad_{};
+  PerWheel output_cos_steer_{};
+  PerWheel output_sin_steer_{};
+  bool output_forces_valid_ = false;
 };
 
 }  // namespace hil::model
