@@ -19,6 +19,9 @@ constexpr int kOmega0 = 6;
 
 constexpr double kMaxStepS = 0.1;  // longer step() calls are rejected (a stalled loop, not a tick)
 constexpr int kMaxSubsteps = 4096;
+// Speeds (m/s, rad/s) below this are set to zero after a step: at standstill the low-speed
+// tire damping decays them exponentially into subnormal numbers, which are slow to compute.
+constexpr double kRestSpeed = 1e-12;
 // RK4's stability interval on the negative real axis is h*lambda < 2.785; keep a margin.
 constexpr double kStableStepLambda = 2.0;
 // Safety factor on the sampled largest slope of the Magic Formula.
@@ -302,8 +305,16 @@ int SevenDofModel::substeps_needed(const StateVector& x, const WheelCommand& cmd
     const double Kx = std::abs(p.longitudinal.B * p.longitudinal.C * p.longitudinal.D_N) * Fz *
                       longitudinal_slope;
     const double Ky = std::abs(p.lateral.B * p.lateral.C * p.lateral.D_N) * Fz * lateral_slope;
-    wheel_lambda = std::max(wheel_lambda, Kx * p.rolling_radius_m * p.wheel_radius_m /
-                                              (p.wheel_inertia_kgm2 * v_kappa));
+    // A wheel held at rest by its brake has no spin mode (its omega stays exactly 0); if it
+    // breaks away during this step, the next step sees it spinning.
+    const int k = kOmega0 + static_cast<int>(i);
+    const bool held = x[k] == 0 && output_forces_valid_ &&
+                      std::abs(cmd.drive_torque_Nm[i] - output_forces_.Fx_N[i] * p.wheel_radius_m) <
+                          cmd.brake_torque_Nm[i] + p.rolling_resistance * Fz * p.wheel_radius_m;
+    if (!held) {
+      wheel_lambda = std::max(wheel_lambda, Kx * p.rolling_radius_m * p.wheel_radius_m /
+                                                (p.wheel_inertia_kgm2 * v_kappa));
+    }
     body_lambda += Kx / (p.mass_kg * v_kappa) + Ky / (p.mass_kg * v_alpha) +
                    Ky * (wheel_x_m_[i] * wheel_x_m_[i] + wheel_y_m_[i] * wheel_y_m_[i]) /
                        (p.yaw_inertia_kgm2 * v_alpha);
@@ -358,6 +369,9 @@ StepStatus SevenDofModel::step(const VehicleInputs& inputs, double dt_s) {
       if (friction[i] != 0 && next[k] * friction[i] < 0) next[k] = 0.0;
     }
     x = next;
+  }
+  for (int k : {kVx, kVy, kYawRate, kOmega0, kOmega0 + 1, kOmega0 + 2, kOmega0 + 3}) {
+    if (std::abs(x[k]) < kRestSpeed) x[k] = 0.0;
   }
   if (!x.allFinite() || !load_accel.allFinite()) {
     ++rejected_steps_;
