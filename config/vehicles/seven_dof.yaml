@@ -26,9 +26,14 @@ tire:
   longitudinal: {B: 7.0, C: 1.6, D_N: 8600, E: -0.5}
   lateral: {B: 8.11, C: 1.3, D_N: 7800, E: 0.2}
   friction_ellipse: true    # (Fx/Dx)^2 + (Fy/Dy)^2 <= 1 (optional, default true)
-drive_limits:               # optional; torque saturation then |tau| <= P / |omega|, per wheel
-  max_torque_Nm: {front: 1200, rear: 2000}
-  max_power_W: {front: 150000, rear: 200000}
+powertrain:                 # optional (default: no limits); the twin-track file's keys and chain:
+  driven_wheels: [fl, fr, rl, rr]     # power limit -> rate limit -> saturation (powertrain.hpp)
+  max_torque_front_Nm: 1200           # per wheel
+  max_torque_rear_Nm: 2000
+  torque_rate_limit_Nmps: 60000
+  power_limit_mode: per_wheel         # per_wheel or per_axle
+  power_limit_front_W: 150000
+  power_limit_rear_W: 200000
 low_speed_mps: 0.5          # slip denominators held at >= this speed (optional, default 0.5)
-max_substep_s: 0.001        # longest internal RK4 step (optional, default 0.001)
+max_substep_s: 0.001        # longest internal RK4 step, <= 0.002 (optional, default 0.001)
 imu_position_m: [0.0, 0.0, 0.0]   # accelerometer position from the CG, body axes (optional)

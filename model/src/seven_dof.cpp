@@ -58,7 +58,8 @@ void require(bool ok, const char* what) {
 
 }  // namespace
 
-SevenDofModel::SevenDofModel(const SevenDofParams& params) : params_(params) {
+SevenDofModel::SevenDofModel(const SevenDofParams& params)
+    : params_(params), powertrain_(params.powertrain) {
   const SevenDofParams& p = params_;
   require(p.mass_kg > 0 && p.yaw_inertia_kgm2 > 0, "mass and yaw inertia must be positive");
   require(p.cg_to_front_axle_m > 0 && p.cg_to_rear_axle_m > 0, "axle distances must be positive");
@@ -71,8 +72,14 @@ SevenDofModel::SevenDofModel(const SevenDofParams& params) : params_(params) {
   require(p.low_speed_mps > 0 && p.max_substep_s > 0, "low speed and sub-step must be positive");
   require(p.gravity_mps2 > 0, "gravity must be positive");
   for (std::size_t i = 0; i < kWheelCount; ++i) {
-    require(p.max_drive_torque_Nm[i] >= 0 && p.max_drive_power_W[i] >= 0,
+    require(p.powertrain.max_torque_Nm[i] >= 0 && p.powertrain.power_limit_W[i] >= 0,
             "drive limits must be >= 0");
+  }
+  require(p.powertrain.torque_rate_limit_Nmps > 0, "torque rate limit must be positive");
+  for (const MagicFormulaCoefficients* c : {&p.longitudinal, &p.lateral}) {
+    require(std::isfinite(c->B) && std::isfinite(c->C) && std::isfinite(c->D_N) &&
+                std::isfinite(c->E) && c->B != 0 && c->C != 0,
+            "Magic Formula coefficients must be finite, B and C non-zero");
   }
 
   const double lf = p.cg_to_front_axle_m;
@@ -127,9 +134,10 @@ void SevenDofModel::reset(const InitialCondition& initial) {
     x_[kOmega0 + static_cast<int>(i)] = initial.speed_mps / params_.rolling_radius_m;
   }
   load_transfer_accel_.setZero();
+  powertrain_.reset();
   time_s_ = 0.0;
   last_substeps_ = 0;
-  update_outputs(map_inputs(VehicleInputs{}, x_));
+  update_outputs(map_inputs(VehicleInputs{}));
 }
 
 void SevenDofModel::set_road_friction(double scale) {
@@ -141,21 +149,22 @@ void SevenDofModel::set_road_friction(double scale) {
   output_forces_valid_ = false;
 }
 
-SevenDofModel::WheelCommand SevenDofModel::map_inputs(const VehicleInputs& in,
-                                                      const StateVector& x) const {
+PerWheel SevenDofModel::input_wheel_speeds() const {
+  PerWheel omega{x_[kOmega0], x_[kOmega0 + 1], x_[kOmega0 + 2], x_[kOmega0 + 3]};
+  if (wheel_count_ == 3) omega[kRearRight] = omega[kRearLeft];
+  return omega;
+}
+
+SevenDofModel::WheelCommand SevenDofModel::map_inputs(const VehicleInputs& in) const {
   WheelCommand cmd;
   PerWheel steer = in.steer_angle_rad;
   PerWheel drive = in.drive_torque_Nm;
   PerWheel brake = in.brake_torque_Nm;
-  PerWheel max_torque = params_.max_drive_torque_Nm;
-  PerWheel max_power = params_.max_drive_power_W;
   if (wheel_count_ == 3) {
-    // The single rear wheel stands for the axle: mean steering, summed torques and limits.
+    // The single rear wheel stands for the axle: mean steering, summed torques.
     steer[kRearLeft] = 0.5 * (in.steer_angle_rad[kRearLeft] + in.steer_angle_rad[kRearRight]);
     drive[kRearLeft] = in.drive_torque_Nm[kRearLeft] + in.drive_torque_Nm[kRearRight];
     brake[kRearLeft] = in.brake_torque_Nm[kRearLeft] + in.brake_torque_Nm[kRearRight];
-    max_torque[kRearLeft] += max_torque[kRearRight];
-    max_power[kRearLeft] += max_power[kRearRight];
   }
   for (std::size_t i = 0; i < wheel_count_; ++i) {
     cmd.steer_rad[i] = steer[i];
@@ -166,12 +175,7 @@ SevenDofModel::WheelCommand SevenDofModel::map_inputs(const VehicleInputs& in,
       cmd.cos_steer[i] = std::cos(steer[i]);
       cmd.sin_steer[i] = std::sin(steer[i]);
     }
-    double torque = std::clamp(drive[i], -max_torque[i], max_torque[i]);
-    const double omega = std::abs(x[kOmega0 + static_cast<int>(i)]);
-    // Power limit at the wheel speed of the start of the step (the motor controller's sample).
-    if (std::abs(torque) * omega > max_power[i])
-      torque = std::copysign(max_power[i] / omega, torque);
-    cmd.drive_torque_Nm[i] = torque;
+    cmd.drive_torque_Nm[i] = drive[i];
     cmd.brake_torque_Nm[i] = brake[i];
   }
   return cmd;
@@ -334,7 +338,12 @@ StepStatus SevenDofModel::step(const VehicleInputs& inputs, double dt_s) {
     ++rejected_steps_;
     return StepStatus::kRejectedInput;
   }
-  const WheelCommand cmd = map_inputs(inputs, x_);
+  // The powertrain samples the wheel speeds at the start of the step (as a motor controller
+  // would) and its torque is held over the step.
+  const Powertrain powertrain_before = powertrain_;
+  VehicleInputs applied = inputs;
+  applied.drive_torque_Nm = powertrain_.update(inputs.drive_torque_Nm, input_wheel_speeds(), dt_s);
+  const WheelCommand cmd = map_inputs(applied);
   const int n = substeps_needed(x_, cmd, dt_s);
   const double h = dt_s / n;
   StateVector x = x_;
@@ -374,6 +383,7 @@ StepStatus SevenDofModel::step(const VehicleInputs& inputs, double dt_s) {
     if (std::abs(x[k]) < kRestSpeed) x[k] = 0.0;
   }
   if (!x.allFinite() || !load_accel.allFinite()) {
+    powertrain_ = powertrain_before;
     ++rejected_steps_;
     return StepStatus::kRejectedState;
   }
@@ -467,13 +477,13 @@ void SevenDofModel::set_state(const SevenDofState& state,
   x_ = to_vector(state);
   for (std::size_t i = wheel_count_; i < kWheelCount; ++i) x_[kOmega0 + static_cast<int>(i)] = 0;
   load_transfer_accel_ = load_transfer_accel;
-  update_outputs(map_inputs(VehicleInputs{}, x_));
+  update_outputs(map_inputs(VehicleInputs{}));
 }
 
 SevenDofEvaluation SevenDofModel::evaluate(const SevenDofState& state, const VehicleInputs& inputs,
                                            const Eigen::Vector2d& load_transfer_accel) const {
   const StateVector x = to_vector(state);
-  const WheelCommand cmd = map_inputs(inputs, x);
+  const WheelCommand cmd = map_inputs(inputs);
   const TireForces f = tire_forces(x, cmd, load_transfer_accel);
   SevenDofEvaluation e;
   e.derivative = to_state(derivative(x, cmd, f, friction_direction(x)));

@@ -4,101 +4,129 @@
 #include <memory>
 #include <stdexcept>
 
+#include "hil/model/config_error.hpp"
 #include "hil/model/seven_dof.hpp"
 #include "model_loaders.hpp"
-#include "seven_dof_config_reader.hpp"
+#include "yaml_section.hpp"
 
 namespace hil::model {
 namespace {
 
-MagicFormulaCoefficients read_magic_formula(const ConfigMap& m) {
-  m.allow_only({"B", "C", "D_N", "E"});
+using detail::Range;
+using detail::YamlSection;
+
+MagicFormulaCoefficients read_magic_formula(YamlSection s) {
   MagicFormulaCoefficients c;
-  c.B = m.positive("B");  // restoring (ISO-W) convention: B > 0
-  c.C = m.positive("C");
-  c.D_N = m.positive("D_N");
-  c.E = m.number("E", -1.0, 1.0);
+  c.B = s.number("B", Range::kPositive);  // restoring (ISO-W) convention: B > 0
+  c.C = s.number("C", Range::kPositive);
+  c.D_N = s.number("D_N", Range::kPositive);
+  c.E = s.number("E");
+  if (c.E < -1.0 || c.E > 1.0) s.fail("E", "expected a number in [-1, 1]");
+  s.reject_unknown_keys();
   return c;
 }
 
-SevenDofParams read_params(const ConfigMap& root) {
-  root.allow_only({"model",
-                   "name",
-                   "description",
-                   "wheel_set",
-                   "mass_kg",
-                   "yaw_inertia_kgm2",
-                   "cg_to_front_axle_m",
-                   "cg_to_rear_axle_m",
-                   "track_m",
-                   "cg_height_m",
-                   "lateral_transfer_front_share",
-                   "gravity_mps2",
-                   "wheel",
-                   "rolling_resistance",
-                   "aero",
-                   "tire",
-                   "drive_limits",
-                   "low_speed_mps",
-                   "max_substep_s",
-                   "imu_position_m"});
+void read_tire(YamlSection s, SevenDofParams& p) {
+  if (s.has("type") && s.text("type") != "magic_formula") {
+    s.fail("type", "expected 'magic_formula' (the 7-DOF model's own tire, eqs. 14, 15), found '" +
+                       s.text("type") + "'");
+  }
+  s.accept("type");
+  p.tire_nominal_load_N = s.number("nominal_load_N", Range::kPositive);
+  p.longitudinal = read_magic_formula(s.section("longitudinal"));
+  p.lateral = read_magic_formula(s.section("lateral"));
+  if (s.has("friction_ellipse")) {
+    const std::string v = s.text("friction_ellipse");
+    if (v != "true" && v != "false") s.fail("friction_ellipse", "expected true or false");
+    p.friction_ellipse = v == "true";
+  }
+  s.reject_unknown_keys();
+}
+
+// The same keys as the twin-track file's powertrain section.
+void read_powertrain(YamlSection s, SevenDofParams& p) {
+  PowertrainParams& pt = p.powertrain;
+  pt.driven = {};
+  for (const std::string& name : s.text_list("driven_wheels")) {
+    static constexpr const char* kNames[kWheelCount] = {"fl", "fr", "rl", "rr"};
+    bool found = false;
+    for (std::size_t i = 0; i < kWheelCount; ++i) {
+      if (name == kNames[i]) pt.driven[i] = found = true;
+    }
+    if (!found) s.fail("driven_wheels", "expected names from fl, fr, rl, rr, found '" + name + "'");
+  }
+  const double torque_front = s.number("max_torque_front_Nm", Range::kNonNegative);
+  const double torque_rear = s.number("max_torque_rear_Nm", Range::kNonNegative);
+  pt.max_torque_Nm = {torque_front, torque_front, torque_rear, torque_rear};
+  pt.torque_rate_limit_Nmps = s.number("torque_rate_limit_Nmps", Range::kPositive);
+  const std::string mode = s.text("power_limit_mode");
+  const double power_front = s.number("power_limit_front_W", Range::kPositive);
+  const double power_rear = s.number("power_limit_rear_W", Range::kPositive);
+  if (mode == "per_wheel") {
+    pt.power_limit_mode = PowerLimitMode::kPerWheel;
+    pt.power_limit_W = {power_front, power_front, power_rear, power_rear};
+  } else if (mode == "per_axle") {
+    pt.power_limit_mode = PowerLimitMode::kPerAxle;
+    pt.power_limit_W = {power_front / 2, power_front / 2, power_rear / 2, power_rear / 2};
+  } else {
+    s.fail("power_limit_mode", "expected 'per_wheel' or 'per_axle', found '" + mode + "'");
+  }
+  s.reject_unknown_keys();
+}
+
+SevenDofParams read_params(YamlSection top) {
+  top.accept("model");
+  if (top.has("name")) top.text("name");
   SevenDofParams p;
-  if (root.has("wheel_set")) {
-    p.wheel_set = root.choice("wheel_set", {"four_wheels", "single_rear_wheel"}) == "four_wheels"
-                      ? SevenDofWheelSet::kFourWheels
-                      : SevenDofWheelSet::kSingleRearWheel;
+  if (top.has("wheel_set")) {
+    const std::string set = top.text("wheel_set");
+    if (set == "four_wheels") {
+      p.wheel_set = SevenDofWheelSet::kFourWheels;
+    } else if (set == "single_rear_wheel") {
+      p.wheel_set = SevenDofWheelSet::kSingleRearWheel;
+    } else {
+      top.fail("wheel_set", "expected 'four_wheels' or 'single_rear_wheel', found '" + set + "'");
+    }
   }
-  p.mass_kg = root.positive("mass_kg");
-  p.yaw_inertia_kgm2 = root.positive("yaw_inertia_kgm2");
-  p.cg_to_front_axle_m = root.positive("cg_to_front_axle_m");
-  p.cg_to_rear_axle_m = root.positive("cg_to_rear_axle_m");
-  p.track_m = root.positive("track_m");
-  p.cg_height_m = root.number("cg_height_m", 0.0, ConfigMap::kInf);
-  if (root.has("lateral_transfer_front_share")) {
+  p.mass_kg = top.number("mass_kg", Range::kPositive);
+  p.yaw_inertia_kgm2 = top.number("yaw_inertia_kgm2", Range::kPositive);
+  p.cg_to_front_axle_m = top.number("cg_to_front_axle_m", Range::kPositive);
+  p.cg_to_rear_axle_m = top.number("cg_to_rear_axle_m", Range::kPositive);
+  p.track_m = top.number("track_m", Range::kPositive);
+  p.cg_height_m = top.number("cg_height_m", Range::kNonNegative);
+  if (top.has("lateral_transfer_front_share")) {
     if (p.wheel_set == SevenDofWheelSet::kSingleRearWheel) {
-      root.fail("lateral_transfer_front_share",
-                "the single rear wheel takes no lateral transfer; the front share is l_r / L");
+      top.fail("lateral_transfer_front_share",
+               "the single rear wheel takes no lateral transfer; the front share is l_r / L");
     }
-    p.lateral_transfer_front_share = root.number("lateral_transfer_front_share", 0.0, 1.0);
-  }
-  p.gravity_mps2 = root.positive_or("gravity_mps2", p.gravity_mps2);
-
-  const ConfigMap wheel = root.map("wheel");
-  wheel.allow_only({"radius_m", "rolling_radius_m", "inertia_kgm2"});
-  p.wheel_radius_m = wheel.positive("radius_m");
-  p.rolling_radius_m = wheel.positive_or("rolling_radius_m", p.wheel_radius_m);
-  p.wheel_inertia_kgm2 = wheel.positive("inertia_kgm2");
-  p.rolling_resistance = root.number_or("rolling_resistance", 0.0, 0.0, 1.0);
-
-  if (const auto aero = root.map_if_present("aero")) {
-    aero->allow_only({"drag_area_m2", "air_density_kgpm3"});
-    p.drag_area_m2 = aero->number("drag_area_m2", 0.0, ConfigMap::kInf);
-    p.air_density_kgpm3 = aero->positive_or("air_density_kgpm3", p.air_density_kgpm3);
-  }
-
-  const ConfigMap tire = root.map("tire");
-  tire.allow_only({"type", "nominal_load_N", "longitudinal", "lateral", "friction_ellipse"});
-  if (tire.has("type")) tire.choice("type", {"magic_formula"});
-  p.tire_nominal_load_N = tire.positive("nominal_load_N");
-  p.longitudinal = read_magic_formula(tire.map("longitudinal"));
-  p.lateral = read_magic_formula(tire.map("lateral"));
-  p.friction_ellipse = tire.flag_or("friction_ellipse", true);
-
-  if (const auto limits = root.map_if_present("drive_limits")) {
-    limits->allow_only({"max_torque_Nm", "max_power_W"});
-    if (limits->has("max_torque_Nm")) {
-      p.max_drive_torque_Nm = limits->per_wheel("max_torque_Nm", ConfigMap::kInf, 0.0);
-    }
-    if (limits->has("max_power_W")) {
-      p.max_drive_power_W = limits->per_wheel("max_power_W", ConfigMap::kInf, 0.0);
+    p.lateral_transfer_front_share = top.number("lateral_transfer_front_share");
+    if (p.lateral_transfer_front_share < 0 || p.lateral_transfer_front_share > 1) {
+      top.fail("lateral_transfer_front_share", "expected a number in [0, 1]");
     }
   }
-  p.low_speed_mps = root.positive_or("low_speed_mps", p.low_speed_mps);
-  p.max_substep_s = root.positive_or("max_substep_s", p.max_substep_s);
-  if (root.has("imu_position_m")) {
-    const std::vector<double> v = root.numbers("imu_position_m", 3);
-    p.imu_position_m = Eigen::Vector3d(v[0], v[1], v[2]);
+  p.gravity_mps2 = top.number_or("gravity_mps2", p.gravity_mps2, Range::kPositive);
+
+  YamlSection wheel = top.section("wheel");
+  p.wheel_radius_m = wheel.number("radius_m", Range::kPositive);
+  p.rolling_radius_m = wheel.number_or("rolling_radius_m", p.wheel_radius_m, Range::kPositive);
+  p.wheel_inertia_kgm2 = wheel.number("inertia_kgm2", Range::kPositive);
+  wheel.reject_unknown_keys();
+  p.rolling_resistance = top.number_or("rolling_resistance", 0.0, Range::kNonNegative);
+
+  if (top.has("aero")) {
+    YamlSection aero = top.section("aero");
+    p.drag_area_m2 = aero.number("drag_area_m2", Range::kNonNegative);
+    p.air_density_kgpm3 =
+        aero.number_or("air_density_kgpm3", p.air_density_kgpm3, Range::kPositive);
+    aero.reject_unknown_keys();
   }
+  read_tire(top.section("tire"), p);
+  if (top.has("powertrain")) read_powertrain(top.section("powertrain"), p);
+  p.low_speed_mps = top.number_or("low_speed_mps", p.low_speed_mps, Range::kPositive);
+  p.max_substep_s = top.number_or("max_substep_s", p.max_substep_s, Range::kPositive);
+  if (p.max_substep_s > 0.002) top.fail("max_substep_s", "expected at most 0.002 s (accuracy)");
+  p.imu_position_m = top.vector3_or("imu_position_m", p.imu_position_m);
+  top.reject_unknown_keys();
   return p;
 }
 
@@ -106,7 +134,7 @@ SevenDofParams read_params(const ConfigMap& root) {
 
 std::unique_ptr<VehicleModel> load_seven_dof_model(const YAML::Node& root,
                                                    const std::filesystem::path& yaml_file) {
-  const SevenDofParams params = read_params(ConfigMap(root, yaml_file, ""));
+  const SevenDofParams params = read_params(YamlSection(root, yaml_file, ""));
   try {
     return std::make_unique<SevenDofModel>(params);
   } catch (const std::invalid_argument& e) {

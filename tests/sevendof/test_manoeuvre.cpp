@@ -197,7 +197,8 @@ TEST_F(ScenarioErrors, NameFileLineAndKey) {
   e = error_of("duration_s: 5\nduraton_s: 6\n");
   EXPECT_NE(e.find(":2: key 'duraton_s': unknown key"), std::string::npos) << e;
   e = error_of("duration_s: 5\nsteering:\n  shape: table\n  angle_deg: [[0, 0], [2, 1], [1, 3]]\n");
-  EXPECT_NE(e.find("key 'steering.angle_deg': times must increase strictly"), std::string::npos)
+  EXPECT_NE(e.find(":4: key 'steering.angle_deg': times must increase strictly (row at line 4)"),
+            std::string::npos)
       << e;
   e = error_of("duration_s: -1\n");
   EXPECT_NE(e.find(":1: key 'duration_s': expected a positive number"), std::string::npos) << e;

@@ -119,6 +119,33 @@ TEST(SevenDofPhysics, CoastDownDecelerationMatchesResistances) {
   EXPECT_NEAR((v0 - v1) / 1.0, expected, 0.01 * expected);
 }
 
+// Powertrain (the twin-track chain): power-limited acceleration at speed equals
+// P / (m_eff v); at 10 kW per wheel the slip loss (kappa about 0.5 %) stays inside the 1 %.
+TEST(SevenDofPhysics, PowerLimitedAccelerationMatchesPowerOverSpeed) {
+  SevenDofParams p = test::plain_vehicle();
+  p.powertrain = PowertrainParams{{false, false, true, true},
+                                  {2000.0, 2000.0, 2000.0, 2000.0},
+                                  60000.0,
+                                  PowerLimitMode::kPerWheel,
+                                  {10e3, 10e3, 10e3, 10e3}};
+  SevenDofModel model(p);
+  model.reset(InitialCondition{25.0, 0.0});
+  VehicleInputs in;
+  in.drive_torque_Nm = {2000.0, 2000.0, 2000.0, 2000.0};
+  ASSERT_EQ(model.step(in, 1e-3), StepStatus::kOk);
+  // Rate limit first: 60 000 N m/s for 1 ms; undriven front wheels get nothing.
+  EXPECT_NEAR(model.outputs().wheel[kRearLeft].drive_torque_Nm, 60.0, 1e-9);
+  EXPECT_EQ(model.outputs().wheel[kFrontLeft].drive_torque_Nm, 0.0);
+  run(model, in, 1.0);
+  const double v0 = model.state().Vx_mps;
+  run(model, in, 0.2);
+  const double v1 = model.state().Vx_mps;
+  const double v = 0.5 * (v0 + v1);
+  const double m_eff = p.mass_kg + 4 * p.wheel_inertia_kgm2 / (0.33 * 0.33);
+  const double expected = 2 * 10e3 / (m_eff * v);
+  EXPECT_NEAR((v1 - v0) / 0.2, expected, 0.01 * expected);
+}
+
 // Algebraic loop (eqs. 11 to 13 use a_x, a_y): the model uses the previous sub-step's mean
 // acceleration. At a steady state that lag vanishes: the loads satisfy the text's equations
 // with the accelerations the forces produce, and the roll moment balances m a_y h_g.

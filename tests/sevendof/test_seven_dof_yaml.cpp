@@ -35,8 +35,9 @@ TEST(SevenDofYaml, ShippedVehiclesLoadWithTheirValues) {
   EXPECT_EQ(p.wheel_radius_m, 0.33);
   EXPECT_EQ(p.wheel_inertia_kgm2, 1.0);
   EXPECT_EQ(p.lateral.B, 8.11);
-  EXPECT_EQ(p.max_drive_torque_Nm[kRearLeft], 2000.0);
-  EXPECT_EQ(p.max_drive_power_W[kFrontRight], 150000.0);
+  EXPECT_EQ(p.powertrain.max_torque_Nm[kRearLeft], 2000.0);
+  EXPECT_EQ(p.powertrain.power_limit_W[kFrontRight], 150000.0);
+  EXPECT_EQ(p.powertrain.torque_rate_limit_Nmps, 60000.0);
   EXPECT_EQ(p.wheel_set, SevenDofWheelSet::kFourWheels);
 
   const auto text = load(source_dir() / "config/vehicles/seven_dof_text.yaml");
@@ -87,16 +88,19 @@ TEST_F(SevenDofYamlErrors, NameFileLineAndKey) {
   e = error_with("lateral: {B: 8.11,", "lateral: {B: -8.11,");
   EXPECT_NE(e.find("key 'tire.lateral.B': expected a positive number"), std::string::npos) << e;
   e = error_with("type: magic_formula", "type: pac2002");
-  EXPECT_NE(e.find("key 'tire.type': expected one of 'magic_formula'"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'tire.type': expected 'magic_formula'"), std::string::npos) << e;
   e = error_with("", "mas_kg: 1300\n");
   EXPECT_NE(e.find("key 'mas_kg': unknown key"), std::string::npos) << e;
   e = error_with("wheel_set: four_wheels", "wheel_set: three");
   EXPECT_NE(e.find(":5: key 'wheel_set'"), std::string::npos) << e;
-  e = error_with("max_torque_Nm: {front: 1200, rear: 2000}",
-                 "max_torque_Nm: {front: 1200, back: 1}");
-  EXPECT_NE(e.find("key 'drive_limits.max_torque_Nm.back': unknown key"), std::string::npos) << e;
+  e = error_with("max_torque_rear_Nm: 2000", "max_torque_back_Nm: 2000");
+  EXPECT_NE(e.find("key 'powertrain.max_torque_rear_Nm': missing"), std::string::npos) << e;
+  e = error_with("power_limit_mode: per_wheel", "power_limit_mode: per_car");
+  EXPECT_NE(e.find("key 'powertrain.power_limit_mode': expected 'per_wheel' or 'per_axle'"),
+            std::string::npos)
+      << e;
   e = error_with("imu_position_m: [0.0, 0.0, 0.0]", "imu_position_m: [0.0, 0.0]");
-  EXPECT_NE(e.find("key 'imu_position_m': expected a list of 3 numbers"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'imu_position_m': expected [x, y, z]"), std::string::npos) << e;
   e = error_with("E: -0.5}", "E: .inf}");
   EXPECT_NE(e.find("key 'tire.longitudinal.E'"), std::string::npos) << e;
 }

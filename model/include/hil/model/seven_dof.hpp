@@ -46,8 +46,9 @@ class SevenDofModel final : public VehicleModel {
   // acceleration over the previous sub-step (see "algebraic loop" in docs/model-7dof.md).
   Eigen::Vector2d load_transfer_acceleration() const { return load_transfer_accel_; }
   void set_state(const SevenDofState& state, const Eigen::Vector2d& load_transfer_accel);
-  // The model's right-hand side at an arbitrary state, inputs taken as given (after the
-  // drive-torque limits at that state's wheel speeds). For tests and diagnostics.
+  // The model's right-hand side at an arbitrary state, the drive torques taken as applied
+  // (no powertrain limits). In the single-rear-wheel case wheel index kRearLeft is the rear
+  // wheel r. For tests and diagnostics.
   SevenDofEvaluation evaluate(const SevenDofState& state, const VehicleInputs& inputs,
                               const Eigen::Vector2d& load_transfer_accel) const;
   int last_substep_count() const { return last_substeps_; }
@@ -76,7 +77,9 @@ class SevenDofModel final : public VehicleModel {
     double yaw_acceleration_radps2 = 0.0;
   };
 
-  WheelCommand map_inputs(const VehicleInputs& inputs, const StateVector& x) const;
+  // inputs.drive_torque_Nm are the torques after the powertrain.
+  WheelCommand map_inputs(const VehicleInputs& inputs) const;
+  PerWheel input_wheel_speeds() const;  // omega per input wheel (rl, rr share r)
   TireForces tire_forces(const StateVector& x, const WheelCommand& cmd,
                          const Eigen::Vector2d& load_accel) const;
   // +1 or -1: friction torque against positive or negative spin; 0: wheel at rest (sticks).
@@ -97,6 +100,7 @@ class SevenDofModel final : public VehicleModel {
   std::array<double, kWheelCount> longitudinal_transfer_{};  // dFz / (m a_x)
   std::array<double, kWheelCount> lateral_transfer_{};       // dFz / (m a_y)
 
+  Powertrain powertrain_;
   StateVector x_ = StateVector::Zero();
   Eigen::Vector2d load_transfer_accel_ = Eigen::Vector2d::Zero();
   double time_s_ = 0.0;

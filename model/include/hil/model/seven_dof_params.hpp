@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "hil/model/powertrain.hpp"
 #include "hil/model/vehicle_model.hpp"
 
 namespace hil::model {
@@ -51,9 +52,13 @@ struct SevenDofParams {
   // Limit the combined force to the ellipse (Fx/Dx)^2 + (Fy/Dy)^2 <= 1 (not in the text).
   bool friction_ellipse = true;
 
-  // Drive torque limits per wheel (index WheelIndex): saturation, then |tau| <= P / |omega|.
-  PerWheel max_drive_torque_Nm{kInf, kInf, kInf, kInf};
-  PerWheel max_drive_power_W{kInf, kInf, kInf, kInf};
+  // The drive-torque chain of the twin-track model (power limit, rate limit, saturation) on
+  // the four wheel inputs. The default limits nothing and drives every wheel.
+  PowertrainParams powertrain{{true, true, true, true},
+                              {kInf, kInf, kInf, kInf},
+                              kInf,
+                              PowerLimitMode::kPerWheel,
+                              {kInf, kInf, kInf, kInf}};
 
   // Below this speed the slip denominators are held at it (see docs/model-7dof.md).
   double low_speed_mps = 0.5;
