@@ -214,6 +214,22 @@ TEST_F(ScenarioErrors, NameFileLineAndKey) {
   EXPECT_NE(e.find("give either 'angle_deg'"), std::string::npos) << e;
 }
 
+TEST_F(ScenarioErrors, WheelTablesOverrideBroadNamesAndAddToDrivers) {
+  const auto file = write(
+      "duration_s: 5\n"
+      "longitudinal:\n  mode: brake_to_stop\n  start_s: 1\n  brake_torque_Nm: {all: 100}\n"
+      "wheel_tables:\n"
+      "  brake_torque_Nm:\n    front: [[0, 0], [2, 400]]\n    fl: [[0, 0], [2, 800]]\n"
+      "  steer_deg:\n    rear: [[0, 0], [1, -2]]\n");
+  Manoeuvre m(load_scenario(file));
+  const VehicleInputs in = m.inputs(1.5, {});
+  EXPECT_NEAR(in.brake_torque_Nm[kFrontLeft], 100.0 + 0.75 * 800.0, 1e-9);  // fl overrides front
+  EXPECT_NEAR(in.brake_torque_Nm[kFrontRight], 100.0 + 0.75 * 400.0, 1e-9);
+  EXPECT_NEAR(in.brake_torque_Nm[kRearLeft], 100.0, 1e-9);
+  EXPECT_NEAR(in.steer_angle_rad[kRearRight], -2.0 * kDeg, 1e-12);
+  EXPECT_EQ(in.steer_angle_rad[kFrontLeft], 0.0);
+}
+
 TEST_F(ScenarioErrors, MissingFileIsAConfigError) {
   EXPECT_THROW(load_scenario("/nonexistent/scenario.yaml"), ConfigError);
 }
