@@ -127,11 +127,13 @@ SevenDofModel::SevenDofModel(const SevenDofParams& params)
 }
 
 void SevenDofModel::reset(const InitialCondition& initial) {
+  const bool usable = std::isfinite(initial.speed_mps) && std::isfinite(initial.yaw_rad);
+  if (!usable) ++rejected_steps_;  // counted; the model starts at rest instead
   x_.setZero();
-  x_[kVx] = initial.speed_mps;
-  x_[kYaw] = initial.yaw_rad;
+  x_[kVx] = usable ? initial.speed_mps : 0.0;
+  x_[kYaw] = usable ? initial.yaw_rad : 0.0;
   for (std::size_t i = 0; i < wheel_count_; ++i) {
-    x_[kOmega0 + static_cast<int>(i)] = initial.speed_mps / params_.rolling_radius_m;
+    x_[kOmega0 + static_cast<int>(i)] = x_[kVx] / params_.rolling_radius_m;
   }
   load_transfer_accel_.setZero();
   powertrain_.reset();

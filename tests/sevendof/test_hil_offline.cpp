@@ -87,6 +87,23 @@ TEST(HilOffline, StepSteerOnSevenDofWritesAConsistentCsv) {
   EXPECT_GT(csv.at(300, "Fz_N_fr"), csv.at(300, "Fz_N_fl"));
 }
 
+// The runner drives the twin-track model through the same interface.
+TEST(HilOffline, RunsTheTwinTrackModelToo) {
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("hil_offline_tt_" + std::to_string(::getpid()) + ".csv");
+  const auto root = source_dir();
+  ASSERT_EQ(
+      run("--vehicle " + (root / "config/vehicles/ctu_twintrack.yaml").string() + " --scenario " +
+          (root / "config/scenarios/brake_to_stop.yaml").string() +
+          " --duration 1 --period-us 500 --log-every 100 --out " + out.string() + " 2>/dev/null"),
+      0);
+  const Csv csv = read_csv(out);
+  std::filesystem::remove(out);
+  ASSERT_EQ(csv.rows.size(), 21u);  // 1 s at 0.5 ms, every 100th tick, plus t = 0
+  EXPECT_NEAR(csv.at(20, "time_s"), 1.0, 1e-9);
+  EXPECT_NEAR(csv.at(0, "speed_mps"), 27.778, 0.01);
+}
+
 TEST(HilOffline, BadFilesGiveExitStatusTwoAndNameTheKey) {
   const auto bad = std::filesystem::temp_directory_path() /
                    ("hil_offline_bad_" + std::to_string(::getpid()) + ".yaml");

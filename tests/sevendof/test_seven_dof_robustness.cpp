@@ -109,6 +109,14 @@ TEST(SevenDofRobustness, ExtremeInputsStayFinite) {
   EXPECT_TRUE(model.outputs().velocity_body_mps.allFinite());
 }
 
+TEST(SevenDofRobustness, NonFiniteInitialConditionStartsAtRestAndIsCounted) {
+  SevenDofModel model(test::plain_vehicle());
+  model.reset(InitialCondition{kNaN, 0.0});
+  EXPECT_EQ(model.rejected_steps(), 1u);
+  EXPECT_EQ(model.state().Vx_mps, 0.0);
+  EXPECT_EQ(model.step(VehicleInputs{}, 1e-3), StepStatus::kOk);
+}
+
 TEST(SevenDofRobustness, ConstructorRejectsUnusableParameters) {
   SevenDofParams p = test::plain_vehicle();
   p.mass_kg = 0.0;
