@@ -2,24 +2,11 @@
 // manoeuvre's evaluation.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include <limits>
 
+#include "allocation_counter.hpp"
 #include "hil/model/manoeuvre.hpp"
 #include "seven_dof_test_vehicle.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace hil::model {
 namespace {
@@ -38,7 +25,7 @@ TEST(SevenDofAllocation, StepAndManoeuvreAllocateNothing) {
   spec.tables.brake_torque_Nm[kFrontLeft] = TimeTable({{0.0, 0.0}, {5.0, 0.0}, {6.0, 200.0}});
   Manoeuvre manoeuvre(spec);
   model.reset(InitialCondition{15.0, 0.0});
-  const long before = g_allocations.load();
+  const long before = test::allocation_count();
   for (int k = 0; k < 10000; ++k) {
     const VehicleOutputs& o = model.outputs();
     const VehicleInputs in =
@@ -51,7 +38,7 @@ TEST(SevenDofAllocation, StepAndManoeuvreAllocateNothing) {
   model.step(bad, 1e-3);
   model.reset(InitialCondition{0.0, 0.0});
   for (int k = 0; k < 100; ++k) model.step(VehicleInputs{}, 1e-3);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(test::allocation_count() - before, 0);
 }
 
 }  // namespace
