@@ -19,15 +19,33 @@ constexpr int kOmega0 = 6;
 
 constexpr double kMaxStepS = 0.1;  // longer step() calls are rejected (a stalled loop, not a tick)
 constexpr int kMaxSubsteps = 4096;
+// Speeds (m/s, rad/s) below this are set to zero after a step: at standstill the low-speed
+// tire damping decays them exponentially into subnormal numbers, which are slow to compute.
+constexpr double kRestSpeed = 1e-12;
 // RK4's stability interval on the negative real axis is h*lambda < 2.785; keep a margin.
 constexpr double kStableStepLambda = 2.0;
-// The Magic Formula's slope can exceed B*C*D near zero slip when E < 0 (up to (1 - E) times);
-// this bounds the stiffness estimate for any E >= -1.
-constexpr double kSlopeMargin = 2.0;
+// Safety factor on the sampled largest slope of the Magic Formula.
+constexpr double kSlopeMargin = 1.1;
 
 double magic_formula(const MagicFormulaCoefficients& c, double peak_N, double slip) {
   const double bx = c.B * slip;
   return peak_N * std::sin(c.C * std::atan(bx - c.E * (bx - std::atan(bx))));
+}
+
+// Largest slope dF/dx of the Magic Formula relative to B C D (its slope at zero). It can
+// exceed 1 for E < 0; sampled once, densely, over the range where the curve rises.
+double largest_relative_slope(const MagicFormulaCoefficients& c) {
+  const double x_end = 20.0 / std::abs(c.B);
+  const int samples = 4000;
+  const double dx = x_end / samples;
+  const MagicFormulaCoefficients unit{c.B, c.C, 1.0, c.E};
+  double largest = 1.0;
+  for (int k = 0; k < samples; ++k) {
+    const double x = k * dx;
+    const double slope = (magic_formula(unit, 1.0, x + dx) - magic_formula(unit, 1.0, x)) / dx;
+    largest = std::max(largest, slope / std::abs(c.B * c.C));
+  }
+  return largest;
 }
 
 bool finite(const PerWheel& values) {
@@ -40,7 +58,8 @@ void require(bool ok, const char* what) {
 
 }  // namespace
 
-SevenDofModel::SevenDofModel(const SevenDofParams& params) : params_(params) {
+SevenDofModel::SevenDofModel(const SevenDofParams& params)
+    : params_(params), powertrain_(params.powertrain) {
   const SevenDofParams& p = params_;
   require(p.mass_kg > 0 && p.yaw_inertia_kgm2 > 0, "mass and yaw inertia must be positive");
   require(p.cg_to_front_axle_m > 0 && p.cg_to_rear_axle_m > 0, "axle distances must be positive");
@@ -53,8 +72,14 @@ SevenDofModel::SevenDofModel(const SevenDofParams& params) : params_(params) {
   require(p.low_speed_mps > 0 && p.max_substep_s > 0, "low speed and sub-step must be positive");
   require(p.gravity_mps2 > 0, "gravity must be positive");
   for (std::size_t i = 0; i < kWheelCount; ++i) {
-    require(p.max_drive_torque_Nm[i] >= 0 && p.max_drive_power_W[i] >= 0,
+    require(p.powertrain.max_torque_Nm[i] >= 0 && p.powertrain.power_limit_W[i] >= 0,
             "drive limits must be >= 0");
+  }
+  require(p.powertrain.torque_rate_limit_Nmps > 0, "torque rate limit must be positive");
+  for (const MagicFormulaCoefficients* c : {&p.longitudinal, &p.lateral}) {
+    require(std::isfinite(c->B) && std::isfinite(c->C) && std::isfinite(c->D_N) &&
+                std::isfinite(c->E) && c->B != 0 && c->C != 0,
+            "Magic Formula coefficients must be finite, B and C non-zero");
   }
 
   const double lf = p.cg_to_front_axle_m;
@@ -96,20 +121,25 @@ SevenDofModel::SevenDofModel(const SevenDofParams& params) : params_(params) {
       lateral_transfer_[i] = -side * (1 - front_share) * hg / p.track_m;
     }
   }
+  longitudinal_slope_factor_ = largest_relative_slope(p.longitudinal);
+  lateral_slope_factor_ = largest_relative_slope(p.lateral);
   reset(InitialCondition{});
 }
 
 void SevenDofModel::reset(const InitialCondition& initial) {
+  const bool usable = std::isfinite(initial.speed_mps) && std::isfinite(initial.yaw_rad);
+  if (!usable) ++rejected_steps_;  // counted; the model starts at rest instead
   x_.setZero();
-  x_[kVx] = initial.speed_mps;
-  x_[kYaw] = initial.yaw_rad;
+  x_[kVx] = usable ? initial.speed_mps : 0.0;
+  x_[kYaw] = usable ? initial.yaw_rad : 0.0;
   for (std::size_t i = 0; i < wheel_count_; ++i) {
-    x_[kOmega0 + static_cast<int>(i)] = initial.speed_mps / params_.rolling_radius_m;
+    x_[kOmega0 + static_cast<int>(i)] = x_[kVx] / params_.rolling_radius_m;
   }
   load_transfer_accel_.setZero();
+  powertrain_.reset();
   time_s_ = 0.0;
   last_substeps_ = 0;
-  update_outputs(map_inputs(VehicleInputs{}, x_));
+  update_outputs(map_inputs(VehicleInputs{}));
 }
 
 void SevenDofModel::set_road_friction(double scale) {
@@ -118,34 +148,36 @@ void SevenDofModel::set_road_friction(double scale) {
     return;
   }
   road_friction_ = scale;
+  output_forces_valid_ = false;
 }
 
-SevenDofModel::WheelCommand SevenDofModel::map_inputs(const VehicleInputs& in,
-                                                      const StateVector& x) const {
+PerWheel SevenDofModel::input_wheel_speeds() const {
+  PerWheel omega{x_[kOmega0], x_[kOmega0 + 1], x_[kOmega0 + 2], x_[kOmega0 + 3]};
+  if (wheel_count_ == 3) omega[kRearRight] = omega[kRearLeft];
+  return omega;
+}
+
+SevenDofModel::WheelCommand SevenDofModel::map_inputs(const VehicleInputs& in) const {
   WheelCommand cmd;
   PerWheel steer = in.steer_angle_rad;
   PerWheel drive = in.drive_torque_Nm;
   PerWheel brake = in.brake_torque_Nm;
-  PerWheel max_torque = params_.max_drive_torque_Nm;
-  PerWheel max_power = params_.max_drive_power_W;
   if (wheel_count_ == 3) {
-    // The single rear wheel stands for the axle: mean steering, summed torques and limits.
+    // The single rear wheel stands for the axle: mean steering, summed torques.
     steer[kRearLeft] = 0.5 * (in.steer_angle_rad[kRearLeft] + in.steer_angle_rad[kRearRight]);
     drive[kRearLeft] = in.drive_torque_Nm[kRearLeft] + in.drive_torque_Nm[kRearRight];
     brake[kRearLeft] = in.brake_torque_Nm[kRearLeft] + in.brake_torque_Nm[kRearRight];
-    max_torque[kRearLeft] += max_torque[kRearRight];
-    max_power[kRearLeft] += max_power[kRearRight];
   }
   for (std::size_t i = 0; i < wheel_count_; ++i) {
     cmd.steer_rad[i] = steer[i];
-    cmd.cos_steer[i] = std::cos(steer[i]);
-    cmd.sin_steer[i] = std::sin(steer[i]);
-    double torque = std::clamp(drive[i], -max_torque[i], max_torque[i]);
-    const double omega = std::abs(x[kOmega0 + static_cast<int>(i)]);
-    // Power limit at the wheel speed of the start of the step (the motor controller's sample).
-    if (std::abs(torque) * omega > max_power[i])
-      torque = std::copysign(max_power[i] / omega, torque);
-    cmd.drive_torque_Nm[i] = torque;
+    if (output_forces_valid_ && steer[i] == output_steer_rad_[i]) {
+      cmd.cos_steer[i] = output_cos_steer_[i];
+      cmd.sin_steer[i] = output_sin_steer_[i];
+    } else {
+      cmd.cos_steer[i] = std::cos(steer[i]);
+      cmd.sin_steer[i] = std::sin(steer[i]);
+    }
+    cmd.drive_torque_Nm[i] = drive[i];
     cmd.brake_torque_Nm[i] = brake[i];
   }
   return cmd;
@@ -265,6 +297,8 @@ int SevenDofModel::substeps_needed(const StateVector& x, const WheelCommand& cmd
   double wheel_lambda = 0.0;
   double body_lambda = 0.0;
   const double stiffness_per_load = kSlopeMargin * road_friction_ / p.tire_nominal_load_N;
+  const double longitudinal_slope = stiffness_per_load * longitudinal_slope_factor_;
+  const double lateral_slope = stiffness_per_load * lateral_slope_factor_;
   for (std::size_t i = 0; i < wheel_count_; ++i) {
     const double Fz = std::max(
         0.0, static_load_N_[i] + p.mass_kg * (longitudinal_transfer_[i] * load_transfer_accel_.x() +
@@ -275,10 +309,18 @@ int SevenDofModel::substeps_needed(const StateVector& x, const WheelCommand& cmd
     const double v_kappa = std::max({std::abs(rim_speed), std::abs(vx_w), p.low_speed_mps});
     const double v_alpha = std::max(std::abs(vx_w), p.low_speed_mps);
     const double Kx = std::abs(p.longitudinal.B * p.longitudinal.C * p.longitudinal.D_N) * Fz *
-                      stiffness_per_load;
-    const double Ky = std::abs(p.lateral.B * p.lateral.C * p.lateral.D_N) * Fz * stiffness_per_load;
-    wheel_lambda = std::max(wheel_lambda, Kx * p.rolling_radius_m * p.wheel_radius_m /
-                                              (p.wheel_inertia_kgm2 * v_kappa));
+                      longitudinal_slope;
+    const double Ky = std::abs(p.lateral.B * p.lateral.C * p.lateral.D_N) * Fz * lateral_slope;
+    // A wheel held at rest by its brake has no spin mode (its omega stays exactly 0); if it
+    // breaks away during this step, the next step sees it spinning.
+    const int k = kOmega0 + static_cast<int>(i);
+    const bool held = x[k] == 0 && output_forces_valid_ &&
+                      std::abs(cmd.drive_torque_Nm[i] - output_forces_.Fx_N[i] * p.wheel_radius_m) <
+                          cmd.brake_torque_Nm[i] + p.rolling_resistance * Fz * p.wheel_radius_m;
+    if (!held) {
+      wheel_lambda = std::max(wheel_lambda, Kx * p.rolling_radius_m * p.wheel_radius_m /
+                                                (p.wheel_inertia_kgm2 * v_kappa));
+    }
     body_lambda += Kx / (p.mass_kg * v_kappa) + Ky / (p.mass_kg * v_alpha) +
                    Ky * (wheel_x_m_[i] * wheel_x_m_[i] + wheel_y_m_[i] * wheel_y_m_[i]) /
                        (p.yaw_inertia_kgm2 * v_alpha);
@@ -298,7 +340,12 @@ StepStatus SevenDofModel::step(const VehicleInputs& inputs, double dt_s) {
     ++rejected_steps_;
     return StepStatus::kRejectedInput;
   }
-  const WheelCommand cmd = map_inputs(inputs, x_);
+  // The powertrain samples the wheel speeds at the start of the step (as a motor controller
+  // would) and its torque is held over the step.
+  const Powertrain powertrain_before = powertrain_;
+  VehicleInputs applied = inputs;
+  applied.drive_torque_Nm = powertrain_.update(inputs.drive_torque_Nm, input_wheel_speeds(), dt_s);
+  const WheelCommand cmd = map_inputs(applied);
   const int n = substeps_needed(x_, cmd, dt_s);
   const double h = dt_s / n;
   StateVector x = x_;
@@ -308,7 +355,10 @@ StepStatus SevenDofModel::step(const VehicleInputs& inputs, double dt_s) {
     // each wheel's friction torque (a sign flip inside the stages would let RK4 balance the
     // brake against itself and freeze a spinning wheel).
     const FrictionDirection friction = friction_direction(x);
-    const TireForces f1 = tire_forces(x, cmd, load_accel);
+    // The outputs' evaluation at the end of the previous step is this first stage when the
+    // steering (the only input the tire forces depend on) is unchanged.
+    const bool reuse = sub == 0 && output_forces_valid_ && cmd.steer_rad == output_steer_rad_;
+    const TireForces f1 = reuse ? output_forces_ : tire_forces(x, cmd, load_accel);
     const StateVector k1 = derivative(x, cmd, f1, friction);
     const StateVector x2 = x + 0.5 * h * k1;
     const TireForces f2 = tire_forces(x2, cmd, load_accel);
@@ -331,7 +381,11 @@ StepStatus SevenDofModel::step(const VehicleInputs& inputs, double dt_s) {
     }
     x = next;
   }
+  for (int k : {kVx, kVy, kYawRate, kOmega0, kOmega0 + 1, kOmega0 + 2, kOmega0 + 3}) {
+    if (std::abs(x[k]) < kRestSpeed) x[k] = 0.0;
+  }
   if (!x.allFinite() || !load_accel.allFinite()) {
+    powertrain_ = powertrain_before;
     ++rejected_steps_;
     return StepStatus::kRejectedState;
   }
@@ -344,7 +398,12 @@ StepStatus SevenDofModel::step(const VehicleInputs& inputs, double dt_s) {
 }
 
 void SevenDofModel::update_outputs(const WheelCommand& cmd) {
-  const TireForces f = tire_forces(x_, cmd, load_transfer_accel_);
+  output_forces_ = tire_forces(x_, cmd, load_transfer_accel_);
+  output_steer_rad_ = cmd.steer_rad;
+  output_cos_steer_ = cmd.cos_steer;
+  output_sin_steer_ = cmd.sin_steer;
+  output_forces_valid_ = true;
+  const TireForces& f = output_forces_;
   const StateVector dx = derivative(x_, cmd, f, friction_direction(x_));
   VehicleOutputs& o = outputs_;
   const double r = x_[kYawRate];
@@ -420,13 +479,13 @@ void SevenDofModel::set_state(const SevenDofState& state,
   x_ = to_vector(state);
   for (std::size_t i = wheel_count_; i < kWheelCount; ++i) x_[kOmega0 + static_cast<int>(i)] = 0;
   load_transfer_accel_ = load_transfer_accel;
-  update_outputs(map_inputs(VehicleInputs{}, x_));
+  update_outputs(map_inputs(VehicleInputs{}));
 }
 
 SevenDofEvaluation SevenDofModel::evaluate(const SevenDofState& state, const VehicleInputs& inputs,
                                            const Eigen::Vector2d& load_transfer_accel) const {
   const StateVector x = to_vector(state);
-  const WheelCommand cmd = map_inputs(inputs, x);
+  const WheelCommand cmd = map_inputs(inputs);
   const TireForces f = tire_forces(x, cmd, load_transfer_accel);
   SevenDofEvaluation e;
   e.derivative = to_state(derivative(x, cmd, f, friction_direction(x)));
