@@ -38,6 +38,7 @@ add_subdirectory(can)
 add_subdirectory(lcmtypes)
 add_subdirectory(rt)
 add_subdirectory(tools)
+add_subdirectory(systemd)
 
 if(HIL_BUILD_TESTS)
   enable_testing()
