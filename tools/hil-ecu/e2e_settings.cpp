@@ -25,44 +25,65 @@ dbc::ChecksumAlgorithm parse_algorithm(const std::string& file, const YAML::Node
            "nibble_sum or xor");
 }
 
+// An unsigned integer (decimal or 0x hex) no larger than max.
+unsigned long bounded(const std::string& file, const YAML::Node& node, unsigned long max) {
+  const auto value = node.as<unsigned long>();
+  if (value > max)
+    fail(file, node, "value " + std::to_string(value) + " above " + std::to_string(max));
+  return value;
+}
+
+dbc::E2eConfig parse_one(const YAML::Node& node, const std::string& message,
+                         const std::string& file_name) {
+  if (!node.IsMap()) fail(file_name, node, message + ".e2e: expected a map");
+  dbc::E2eConfig config;
+  try {
+    for (const auto& field : node) {
+      const auto key = field.first.as<std::string>();
+      const YAML::Node& value = field.second;
+      if (key == "counter") {
+        config.counter_signal = value.as<std::string>();
+      } else if (key == "checksum") {
+        config.checksum_signal = value.as<std::string>();
+      } else if (key == "algorithm") {
+        config.algorithm = parse_algorithm(file_name, value);
+      } else if (key == "data_id") {
+        config.data_id = static_cast<std::uint16_t>(bounded(file_name, value, 0xFFFF));
+      } else if (key == "data_id_list") {
+        if (!value.IsSequence())
+          fail(file_name, value, message + ".e2e.data_id_list: expected a list");
+        for (const auto& id : value) {
+          config.data_id_list.push_back(static_cast<std::uint8_t>(bounded(file_name, id, 0xFF)));
+        }
+      } else if (key == "max_counter_jump") {
+        config.max_counter_jump = static_cast<std::uint32_t>(bounded(file_name, value, 15));
+      } else {
+        fail(file_name, field.first,
+             message + ".e2e: unknown key '" + key +
+                 "' (expected counter, checksum, algorithm, data_id, data_id_list, "
+                 "max_counter_jump)");
+      }
+    }
+  } catch (const YAML::BadConversion& error) {
+    fail(file_name, node, message + ".e2e: " + error.msg);
+  }
+  return config;
+}
+
 }  // namespace
 
-E2eSettings parse_e2e_settings(const YAML::Node& e2e_map, const std::string& file_name) {
+E2eSettings parse_e2e_settings(const YAML::Node& root, const std::string& file_name) {
   E2eSettings settings;
-  if (!e2e_map) return settings;
-  if (!e2e_map.IsMap()) fail(file_name, e2e_map, "e2e: expected a map of message name to settings");
-  for (const auto& entry : e2e_map) {
-    const auto message = entry.first.as<std::string>();
-    const YAML::Node& node = entry.second;
-    if (!node.IsMap()) fail(file_name, node, "e2e." + message + ": expected a map");
-    dbc::E2eConfig config;
-    try {
-      for (const auto& field : node) {
-        const auto key = field.first.as<std::string>();
-        const YAML::Node& value = field.second;
-        if (key == "counter") {
-          config.counter_signal = value.as<std::string>();
-        } else if (key == "checksum") {
-          config.checksum_signal = value.as<std::string>();
-        } else if (key == "algorithm") {
-          config.algorithm = parse_algorithm(file_name, value);
-        } else if (key == "data_id") {
-          config.data_id = value.as<std::uint16_t>();
-        } else if (key == "data_id_list") {
-          config.data_id_list = value.as<std::vector<std::uint8_t>>();
-        } else if (key == "max_counter_jump") {
-          config.max_counter_jump = value.as<std::uint32_t>();
-        } else {
-          fail(file_name, field.first,
-               "e2e." + message + ": unknown key '" + key +
-                   "' (expected counter, checksum, algorithm, data_id, data_id_list, "
-                   "max_counter_jump)");
-        }
-      }
-    } catch (const YAML::BadConversion& error) {
-      fail(file_name, node, "e2e." + message + ": " + error.msg);
+  for (const char* section : {"inputs", "outputs"}) {
+    const YAML::Node list = root[section];
+    if (!list) continue;
+    if (!list.IsSequence()) fail(file_name, list, std::string(section) + ": expected a list");
+    for (const auto& entry : list) {
+      const YAML::Node name = entry["message"];
+      const YAML::Node e2e = entry["e2e"];
+      if (!name || !e2e) continue;
+      settings.emplace(name.as<std::string>(), parse_one(e2e, name.as<std::string>(), file_name));
     }
-    settings.emplace(message, std::move(config));
   }
   return settings;
 }
@@ -74,7 +95,18 @@ E2eSettings load_e2e_settings(const std::filesystem::path& yaml_file) {
   } catch (const YAML::Exception& error) {
     throw std::runtime_error(yaml_file.string() + ": " + error.what());
   }
-  return parse_e2e_settings(root["e2e"], yaml_file.string());
+  return parse_e2e_settings(root, yaml_file.string());
+}
+
+std::filesystem::path dbc_of_config(const std::filesystem::path& yaml_file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(yaml_file.string());
+  } catch (const YAML::Exception& error) {
+    throw std::runtime_error(yaml_file.string() + ": " + error.what());
+  }
+  if (!root["dbc"]) throw std::runtime_error(yaml_file.string() + ": no dbc: key");
+  return yaml_file.parent_path() / root["dbc"].as<std::string>();
 }
 
 }  // namespace hil::ecu
