@@ -26,7 +26,7 @@ struct Fault {
   std::string message = "ECU_TorqueCmd";  // target message ("all": every command message)
   std::int64_t at_ms = 0;                 // start, relative to the start of the run (schedules)
   std::uint32_t frames = 1;
-  std::uint32_t steps = 1;
+  std::uint32_t steps = 5;  // hil-sim accepts jumps up to max_counter_jump (3 in config/hil.yaml)
   std::int64_t duration_ms = 100;
   std::uint8_t dlc = 4;
   std::uint32_t count = 50;
