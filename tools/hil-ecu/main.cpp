@@ -89,7 +89,8 @@ int main(int argc, char** argv) {
       "hil-ecu - ECU emulator for hil-sim\n\n"
       "Speaks the default CAN interface (config/hil.dbc) from the ECU's side: sends\n"
       "ECU_TorqueCmd, ECU_BrakeCmd and ECU_SteerCmd on their DBC cycle times with rolling\n"
-      "counters and checksums as configured in the e2e: section of config/hil.yaml, and\n"
+      "counters and checksums as configured for hil-sim (the e2e: of each input and output\n"
+      "in config/hil.yaml, so both ends agree), and\n"
       "reads the simulator's SIM_WheelSpeeds, SIM_Imu1/2, SIM_VehicleState and SIM_Status\n"
       "frames, checking their counters and checksums. A 1 ms loop on absolute deadlines\n"
       "(clock_nanosleep) runs the chosen behaviour and sends what is due.\n\n"
@@ -131,7 +132,7 @@ int main(int argc, char** argv) {
       "  be opened.");
 
   std::string interface = "vcan0";
-  std::string dbc_path = "config/hil.dbc";
+  std::string dbc_path;
   std::string config_path = "config/hil.yaml";
   std::string mode_text = "idle";
   std::string drive_text = "rear";
@@ -146,7 +147,7 @@ int main(int argc, char** argv) {
   hil::ecu::BehaviourConfig behaviour;
 
   app.add_option("-i,--interface", interface, "CAN interface (vcan0, can0)")->capture_default_str();
-  app.add_option("--dbc", dbc_path, "DBC of the interface")->capture_default_str();
+  app.add_option("--dbc", dbc_path, "DBC of the interface (default: the configuration's dbc:)");
   app.add_option("-c,--config", config_path,
                  "hil-sim configuration whose e2e: section sets counters and checksums")
       ->capture_default_str();
@@ -202,6 +203,7 @@ int main(int argc, char** argv) {
   std::optional<hil::ecu::EcuLink> link;
   std::optional<hil::ecu::Behaviour> ecu;
   try {
+    if (dbc_path.empty()) dbc_path = hil::ecu::dbc_of_config(config_path).string();
     database = hil::dbc::parse_file(dbc_path);
     e2e = hil::ecu::load_e2e_settings(config_path);
     link.emplace(database, e2e);

@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
       "  3 hil-sim never answered (is it running on this interface with the same DBC/E2E?)."};
   app.require_subcommand(1);
   std::string interface = "vcan0";
-  std::string dbc_path = "config/hil.dbc";
+  std::string dbc_path;
   std::string config_path = "config/hil.yaml";
   std::uint32_t probe_id = 0x7F0;
   int priority = 0;
@@ -136,7 +136,8 @@ int main(int argc, char** argv) {
   bool no_baseline = false;
   bool external_echo = false;
   std::string json_file;
-  measure->add_option("--dbc", dbc_path, "DBC of the interface")->capture_default_str();
+  measure->add_option("--dbc", dbc_path,
+                      "DBC of the interface (default: the configuration's dbc:)");
   measure->add_option("-c,--config", config_path, "hil-sim configuration (its e2e: section)")
       ->capture_default_str();
   measure->add_option("-n,--count", count, "round trips to measure")
@@ -172,6 +173,7 @@ int main(int argc, char** argv) {
   std::size_t echo_signal = 0;
   std::uint32_t command_period_ms = 10;
   try {
+    if (dbc_path.empty()) dbc_path = hil::ecu::dbc_of_config(config_path).string();
     database = hil::dbc::parse_file(dbc_path);
     const auto e2e = hil::ecu::load_e2e_settings(config_path);
     const auto find = [&](const char* name) -> const hil::dbc::Message& {
@@ -236,42 +238,47 @@ int main(int argc, char** argv) {
   hil::ecu::PeriodicTicker ticker(period_ns, hil::ecu::monotonic_now_ns() + 20 * period_ns);
   for (std::size_t i = 0; i < count && !g_stop.load(); ++i) {
     ticker.wait();
-    const std::int64_t answer_by_ns = ticker.deadline_ns() + period_ns * 8 / 10;
+    // Baseline first, with a small budget of its own, so that a silent hil-sim
+    // cannot starve it; then the command, answered before the next period.
+    if (!no_baseline) {
+      hil::can::Frame probe;
+      probe.id = probe_id;
+      probe.len = 8;
+      for (std::size_t b = 0; b < 8; ++b) probe.data[b] = static_cast<std::uint8_t>(i >> (8 * b));
+      socket->send(probe);
+      std::int64_t probe_sent_ns = -1;
+      const bool answered =
+          wait_for(*socket, ticker.deadline_ns() + period_ns * 3 / 10,
+                   [&](const hil::latency::TimedFrame& f) {
+                     if (f.frame.data != probe.data) return false;
+                     if (f.own && f.frame.id == probe_id) {
+                       probe_sent_ns = f.kernel_ns;
+                     } else if (!f.own && f.frame.id == probe_id + 1 && probe_sent_ns >= 0) {
+                       baseline.add(f.kernel_ns - probe_sent_ns);
+                       return true;
+                     }
+                     return false;
+                   });
+      if (!answered) baseline.add_lost();
+    }
     const hil::can::Frame command = torque->build();
     const auto counter = static_cast<std::uint64_t>(torque->e2e()->counter());
     socket->send(command);
     socket->send(brake->build());
     socket->send(steer->build());
     std::int64_t sent_ns = -1;
-    const bool echoed = wait_for(*socket, answer_by_ns, [&](const hil::latency::TimedFrame& f) {
-      if (f.own && f.frame.id == command.id) {
-        sent_ns = f.kernel_ns;
-      } else if (!f.own && f.frame.id == status->message().id && sent_ns >= 0 &&
-                 status->accept(f.frame) && status->raw(echo_signal) == counter) {
-        sim.add(f.kernel_ns - sent_ns);
-        return true;
-      }
-      return false;
-    });
+    const bool echoed = wait_for(
+        *socket, ticker.deadline_ns() + period_ns * 9 / 10, [&](const hil::latency::TimedFrame& f) {
+          if (f.own && f.frame.id == command.id) {
+            sent_ns = f.kernel_ns;
+          } else if (!f.own && f.frame.id == status->message().id && sent_ns >= 0 &&
+                     status->accept(f.frame) && status->raw(echo_signal) == counter) {
+            sim.add(f.kernel_ns - sent_ns);
+            return true;
+          }
+          return false;
+        });
     if (!echoed) sim.add_lost();
-    if (no_baseline) continue;
-    hil::can::Frame probe;
-    probe.id = probe_id;
-    probe.len = 8;
-    for (std::size_t b = 0; b < 8; ++b) probe.data[b] = static_cast<std::uint8_t>(i >> (8 * b));
-    socket->send(probe);
-    std::int64_t probe_sent_ns = -1;
-    const bool answered = wait_for(*socket, answer_by_ns, [&](const hil::latency::TimedFrame& f) {
-      if (f.frame.data != probe.data) return false;
-      if (f.own && f.frame.id == probe_id) {
-        probe_sent_ns = f.kernel_ns;
-      } else if (!f.own && f.frame.id == probe_id + 1 && probe_sent_ns >= 0) {
-        baseline.add(f.kernel_ns - probe_sent_ns);
-        return true;
-      }
-      return false;
-    });
-    if (!answered) baseline.add_lost();
   }
   g_stop.store(true);
   if (echo_thread.joinable()) echo_thread.join();
