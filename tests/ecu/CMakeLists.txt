@@ -8,3 +8,16 @@ hil_gtest(NAME test_ecu_controllers SOURCES test_controllers.cpp LIBS hil_ecu_co
 hil_gtest(NAME test_ecu_faults_and_stats SOURCES test_faults_and_stats.cpp
           LIBS hil_ecu_core hil_latency_core)
 hil_gtest(NAME test_ecu_link SOURCES test_ecu_link.cpp LIBS hil_ecu_core)
+
+# Integration tests with hil-sim on real vcan (inside tests/vm/run-in-vm where the
+# kernel has none); each creates its own vcan interface.
+if(TARGET hil-sim AND TARGET hil-ecu AND TARGET hil-latency)
+  foreach(test speed_hold faults latency)
+    add_test(NAME ecu_vcan_${test}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vcan/${test}.sh $<TARGET_FILE:hil-sim>
+                     $<TARGET_FILE:hil-ecu> $<TARGET_FILE:hil-latency>
+                     ${CMAKE_CURRENT_BINARY_DIR}/vcan_${test}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(ecu_vcan_${test} PROPERTIES LABELS vcan SKIP_RETURN_CODE 77 TIMEOUT 180)
+  endforeach()
+endif()

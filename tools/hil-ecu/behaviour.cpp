@@ -1,5 +1,7 @@
 #include "behaviour.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace hil::ecu {
@@ -20,6 +22,48 @@ Behaviour::Behaviour(const BehaviourConfig& config)
     throw std::invalid_argument(
         "behaviour: feedback_timeout_s > 0, brake_front_share in [0, 1], launch_torque_Nm >= 0");
   }
+  if (config.mode == BehaviourMode::kScenario) {
+    if (!config.scenario) throw std::invalid_argument("behaviour: scenario mode needs a scenario");
+    manoeuvre_.emplace(*config.scenario);
+  }
+}
+
+EcuCommand Behaviour::scenario(const SimFeedback& feedback, std::int64_t now_ns,
+                               double dt_s) noexcept {
+  const double initial = manoeuvre_->initial_speed_mps();
+  if (phase_ == ScenarioPhase::kApproach) {
+    const bool in_band = std::abs(measured_speed_mps_ - initial) <=
+                         config_.approach_tolerance * std::max(std::abs(initial), 1.0);
+    if (!in_band) {
+      in_band_since_ns_ = -1;
+    } else if (in_band_since_ns_ < 0) {
+      in_band_since_ns_ = now_ns;
+    }
+    if (in_band_since_ns_ >= 0 &&
+        static_cast<double>(now_ns - in_band_since_ns_) * 1e-9 >= config_.approach_hold_s) {
+      phase_ = ScenarioPhase::kManoeuvre;
+      manoeuvre_start_ns_ = now_ns;
+    } else {
+      return distribute(speed_.update(initial, measured_speed_mps_, dt_s));
+    }
+  }
+  const double t_s = static_cast<double>(now_ns - manoeuvre_start_ns_) * 1e-9;
+  if (phase_ == ScenarioPhase::kDone || t_s > manoeuvre_->duration_s()) {
+    phase_ = ScenarioPhase::kDone;
+    return EcuCommand{};
+  }
+  const model::VehicleInputs inputs =
+      manoeuvre_->inputs(t_s, {measured_speed_mps_, feedback.yaw_rate_radps});
+  EcuCommand command;
+  for (std::size_t w = 0; w < kWheels; ++w) {
+    command.drive_torque_Nm[w] = inputs.drive_torque_Nm[w];
+    command.brake_torque_Nm[w] = inputs.brake_torque_Nm[w];
+  }
+  command.steer_front_rad = 0.5 * (inputs.steer_angle_rad[kFL] + inputs.steer_angle_rad[kFR]);
+  command.steer_rear_rad = 0.5 * (inputs.steer_angle_rad[kRL] + inputs.steer_angle_rad[kRR]);
+  command.steer_mode =
+      command.steer_rear_rad != 0.0 ? SteerMode::kFrontAndRear : SteerMode::kFrontOnly;
+  return command;
 }
 
 EcuCommand Behaviour::distribute(double total_torque_Nm) const noexcept {
@@ -64,6 +108,9 @@ EcuCommand Behaviour::update(const SimFeedback& feedback, std::int64_t now_ns,
       for (std::size_t w = 0; w < kWheels; ++w) {
         if (is_driven(config_.layout, w)) command.drive_torque_Nm[w] = config_.launch_torque_Nm;
       }
+      break;
+    case BehaviourMode::kScenario:
+      command = scenario(feedback, now_ns, dt_s);
       break;
   }
   if (config_.traction_control) {

@@ -178,7 +178,11 @@ void EcuLink::decode(SimMessage message, std::int64_t at_ns) noexcept {
       const auto timed_out = static_cast<std::uint8_t>(rx.raw(timed_out_));
       if (feedback_.status_ns >= 0 && timed_out != feedback_.inputs_timed_out &&
           timeout_edges_.size() < kMaxTimeoutEdges) {
-        timeout_edges_.push_back({at_ns, timed_out});
+        timeout_edges_.push_back({at_ns, static_cast<std::uint16_t>(rx.raw(tick_)), timed_out});
+      }
+      const auto echo = static_cast<std::uint8_t>(rx.raw(echo_));
+      if (feedback_.status_ns < 0 || echo != feedback_.echo_counter) {
+        echo_first_tick_[echo & 0x0F] = static_cast<std::int32_t>(rx.raw(tick_));
       }
       feedback_.echo_counter = static_cast<std::uint8_t>(rx.raw(echo_));
       feedback_.sim_state = static_cast<std::uint8_t>(rx.raw(sim_state_));

@@ -60,6 +60,7 @@ struct LinkCounters {
 // A change of SIM_Status.InputsTimedOut, with when the ECU saw it.
 struct TimeoutEdge {
   std::int64_t at_ns = 0;
+  std::uint16_t tick = 0;  // SIM_Status.TickCounter of the frame that showed the change
   std::uint8_t inputs_timed_out = 0;
 };
 
@@ -91,6 +92,11 @@ class EcuLink {
     return last_sent_ns_[message];
   }
   const std::vector<TimeoutEdge>& timeout_edges() const noexcept { return timeout_edges_; }
+  // SIM_Status.TickCounter when EchoCounter last changed to `counter` (-1: not seen):
+  // the simulator's tick that accepted that TorqueCmd, on the simulator's own clock.
+  std::int32_t echo_first_tick(std::uint8_t counter) const noexcept {
+    return echo_first_tick_[counter & 0x0F];
+  }
 
  private:
   const dbc::Database* database_;
@@ -123,6 +129,8 @@ class EcuLink {
   SimFeedback feedback_;
   LinkCounters counters_;
   std::vector<TimeoutEdge> timeout_edges_;
+  std::array<std::int32_t, 16> echo_first_tick_{-1, -1, -1, -1, -1, -1, -1, -1,
+                                                -1, -1, -1, -1, -1, -1, -1, -1};
   std::array<can::Frame, 64> rx_buffer_{};
 };
 

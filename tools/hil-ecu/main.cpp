@@ -66,9 +66,14 @@ class StdinFaults {
   std::vector<std::string> lines_;
 };
 
+// One silence of ECU_TorqueCmd and how hil-sim reacted, in the simulator's ticks
+// (SIM_Status.TickCounter) so that scheduling delays on the ECU side do not count.
 struct SilenceRecord {
   std::int64_t started_ns = -1;
   std::int64_t last_frame_before_ns = -1;
+  std::uint8_t last_counter = 0;
+  std::int32_t last_accepted_tick = -1;  // tick that accepted the last TorqueCmd before silence
+  std::int32_t timed_out_tick = -1;      // first tick reporting the torque input in timeout
   std::int64_t timed_out_seen_ns = -1;
   std::int64_t recovered_seen_ns = -1;
 };
@@ -99,6 +104,11 @@ int main(int argc, char** argv) {
       "  speed   PI speed controller on the vehicle speed estimated from the non-driven\n"
       "          wheels' speeds; drives the driven axle, brakes all wheels when too fast\n"
       "  launch  full torque (--launch-torque-nm per driven wheel) from standstill\n"
+      "  --scenario FILE  a driver manoeuvre (config/scenarios/*.yaml: step steer, sine with\n"
+      "          dwell, launch, brake to stop, steady circle; see config/scenarios/README.md):\n"
+      "          the speed PI first brings the car to the scenario's initial_speed_mps and\n"
+      "          holds it 1 s, then the manoeuvre runs (its speed and yaw-rate feedback from\n"
+      "          the wheel-speed and IMU frames), then the ECU coasts\n"
       "  Any mode can run through the traction controller (--traction): per driven wheel,\n"
       "  slip = (v_wheel - v_ref) / max(v_ref, 1 m/s) against the non-driven wheels'\n"
       "  speed, and a PI on slip above --slip-target removes torque.\n"
@@ -144,6 +154,7 @@ int main(int argc, char** argv) {
   double tolerance = 0.02;
   double settle_s = 2.0;
   std::vector<std::string> fault_lines;
+  std::string scenario_path;
   hil::ecu::BehaviourConfig behaviour;
 
   app.add_option("-i,--interface", interface, "CAN interface (vcan0, can0)")->capture_default_str();
@@ -154,6 +165,8 @@ int main(int argc, char** argv) {
   app.add_option("-m,--mode", mode_text, "idle, speed or launch")
       ->check(CLI::IsMember({"idle", "speed", "launch"}))
       ->capture_default_str();
+  app.add_option("-s,--scenario", scenario_path, "run this manoeuvre (see MODES)")
+      ->check(CLI::ExistingFile);
   app.add_option("--drive", drive_text, "driven axle: front, rear or all")
       ->check(CLI::IsMember({"front", "rear", "all"}))
       ->capture_default_str();
@@ -207,6 +220,11 @@ int main(int argc, char** argv) {
     database = hil::dbc::parse_file(dbc_path);
     e2e = hil::ecu::load_e2e_settings(config_path);
     link.emplace(database, e2e);
+    if (!scenario_path.empty()) {
+      behaviour.mode = hil::ecu::BehaviourMode::kScenario;
+      behaviour.scenario = hil::model::load_scenario(scenario_path);
+      mode_text = "scenario " + behaviour.scenario->name;
+    }
     ecu.emplace(behaviour);
     for (const auto& line : fault_lines) {
       schedule.push_back(hil::ecu::parse_fault(line));
@@ -265,7 +283,8 @@ int main(int argc, char** argv) {
     const bool silences_torque = fault.kind == hil::ecu::FaultKind::kSilence &&
                                  (fault.message == "all" || fault.message == "ECU_TorqueCmd");
     if (silences_torque && silences.size() < silences.capacity()) {
-      silences.push_back({now_ns, link->last_sent_ns(hil::ecu::EcuLink::kTorque), -1, -1});
+      silences.push_back({now_ns, link->last_sent_ns(hil::ecu::EcuLink::kTorque),
+                          link->last_torque_counter(), -1, -1, -1, -1});
     }
   };
 
@@ -295,9 +314,15 @@ int main(int argc, char** argv) {
     }
     for (auto& silence : silences) {
       const bool torque_timed_out = (link->feedback().inputs_timed_out & 1U) != 0;
-      if (silence.timed_out_seen_ns < 0 && torque_timed_out &&
-          link->feedback().status_ns >= silence.started_ns) {
-        silence.timed_out_seen_ns = link->feedback().status_ns;
+      if (silence.timed_out_seen_ns < 0) {
+        for (const auto& edge : link->timeout_edges()) {
+          if (edge.at_ns >= silence.started_ns && (edge.inputs_timed_out & 1U) != 0) {
+            silence.timed_out_seen_ns = edge.at_ns;
+            silence.timed_out_tick = edge.tick;
+            silence.last_accepted_tick = link->echo_first_tick(silence.last_counter);
+            break;
+          }
+        }
       } else if (silence.timed_out_seen_ns >= 0 && silence.recovered_seen_ns < 0 &&
                  !torque_timed_out) {
         silence.recovered_seen_ns = link->feedback().status_ns;
@@ -351,6 +376,19 @@ int main(int argc, char** argv) {
   field("sim_inputs_timed_out", std::to_string(fb.inputs_timed_out));
   field("measured_speed_mps", std::to_string(ecu->measured_speed_mps()));
   field("traction_active_ticks", std::to_string(ecu->traction_active_ticks()));
+  if (behaviour.mode == hil::ecu::BehaviourMode::kScenario) {
+    const auto phase = ecu->scenario_phase();
+    const char* phase_text = phase == hil::ecu::ScenarioPhase::kApproach    ? "approach"
+                             : phase == hil::ecu::ScenarioPhase::kManoeuvre ? "manoeuvre"
+                                                                            : "done";
+    const double started_s = ecu->manoeuvre_start_ns() < 0
+                                 ? -1.0
+                                 : static_cast<double>(ecu->manoeuvre_start_ns() - start_ns) * 1e-9;
+    std::printf("  scenario %s: manoeuvre started at %.2f s, phase at the end: %s\n",
+                behaviour.scenario->name.c_str(), started_s, phase_text);
+    field("scenario_phase", std::string("\"") + phase_text + "\"");
+    field("manoeuvre_start_s", std::to_string(started_s));
+  }
   std::string faults_json = "{";
   std::printf("  faults injected (frames affected):");
   for (std::size_t k = 0; k < hil::ecu::kFaultKinds; ++k) {

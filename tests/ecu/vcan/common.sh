@@ -1,0 +1,32 @@
+# Shared by the vcan integration tests: arguments, a private vcan interface, and
+# clean-up of what the test started. Sourced; expects $test_name set.
+#   <test>.sh HIL_SIM HIL_ECU HIL_LATENCY OUT_DIR
+set -euo pipefail
+hil_sim=$1 hil_ecu=$2 hil_latency=$3 out=$4
+rm -rf "$out" && mkdir -p "$out"
+# One interface per test, so that tests (and other strands' tests) cannot hear each other.
+iface=vhil$$
+iface=${iface:0:15}
+if ! ip link add dev "$iface" type vcan 2>/dev/null; then
+  echo "SKIPPED: cannot create a vcan interface here (run inside tests/vm/run-in-vm)"
+  exit 77
+fi
+ip link set "$iface" up
+started=()
+cleanup() {
+  for pid in "${started[@]}"; do kill "$pid" 2>/dev/null || true; done
+  ip link delete "$iface" 2>/dev/null || true
+}
+trap cleanup EXIT
+start_sim() {  # start_sim SECONDS: hil-sim on our interface, its output in $out/hil-sim.log
+  "$hil_sim" --config config/hil.yaml --interface "$iface" --duration "$1" >"$out/hil-sim.log" 2>&1 &
+  sim_pid=$!
+  started+=("$sim_pid")
+  sleep 1
+  kill -0 "$sim_pid" 2>/dev/null || { cat "$out/hil-sim.log"; echo "FAIL: hil-sim did not start"; exit 1; }
+}
+stop_sim() {  # SIGINT: hil-sim prints its final statistics
+  kill -INT "$sim_pid" 2>/dev/null || true
+  wait "$sim_pid" || true
+  cat "$out/hil-sim.log"
+}

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# hil-latency against hil-sim on real vcan: hil-sim's round trip p99 must stay within
+# two loop periods plus the baseline echo's p99, measured in the same run.
+source "$(dirname "$0")/common.sh"
+start_sim 30
+"$hil_latency" --interface "$iface" measure --config config/hil.yaml --count 1000 \
+  --json "$out/latency.json"
+stop_sim
+python3 - "$out/latency.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+sim, base, period = r["sim"], r["baseline"], r["period_us"]
+print(f"hil-sim p50 {sim['p50_us']:.1f} p99 {sim['p99_us']:.1f} max {sim['max_us']:.1f} us, "
+      f"lost {sim['lost']}; baseline p50 {base['p50_us']:.1f} p99 {base['p99_us']:.1f} us")
+assert sim["samples"] >= 990, "more than 1 % of the echoes lost"
+assert base["samples"] >= 990, "more than 1 % of the baseline answers lost"
+assert sim["p99_us"] <= 2 * period + base["p99_us"], "p99 above two periods plus the baseline's p99"
+print("OK: p99 within 2 periods plus the baseline's p99")
+PY

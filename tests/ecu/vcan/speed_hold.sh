@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Closed loop through the whole chain: hil-ecu's speed PI commands torque, hil-sim
+# decodes it, steps the model and encodes wheel speeds, hil-ecu closes the loop on
+# them. Must reach 20 m/s and then hold it within 2 % for at least 10 s.
+source "$(dirname "$0")/common.sh"
+start_sim 60
+"$hil_ecu" --config config/hil.yaml --interface "$iface" --mode speed --target-speed-mps 20 \
+  --duration 40 --settle-s 2 --summary-json "$out/hil-ecu.json"
+stop_sim
+python3 - "$out/hil-ecu.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+print(f"reached at {r['speed_reached_s']:.2f} s, judged {r['speed_hold_s']:.2f} s, "
+      f"mean {r['speed_hold_mean_mps']:.3f} m/s, max error {r['speed_hold_max_error_mps']:.3f} m/s")
+assert r["sim_status_seen"], "no SIM_Status from hil-sim"
+assert r["speed_reached_s"] >= 0, "20 m/s never reached"
+assert r["speed_hold_s"] >= 10.0, "held for less than 10 s"
+assert r["speed_hold_max_error_mps"] <= 0.02 * 20.0, "left the 2 % band"
+print("OK: speed hold within 2 %")
+PY
