@@ -96,6 +96,20 @@ TEST_F(EcuLinkTest, SendsEachCommandOnItsCycleTimeStaggered) {
   EXPECT_EQ(link_.counters().tx_frames, 30u);
 }
 
+TEST_F(EcuLinkTest, LateTickSendsOverdueMessagesOnceWithoutBurst) {
+  run(0, 5);  // torque at 0, brake at 1, steer at 2
+  // The next call comes 33 ms late: each message was due (10, 11, 12, 20, ...) and is
+  // sent exactly once now, then resumes on its own grid (torque next at 40).
+  link_.transmit_due(ecu_side_, 38, 0);
+  std::array<can::Frame, 16> buffer{};
+  EXPECT_EQ(sim_side_.receive(buffer), 3u);
+  link_.transmit_due(ecu_side_, 39, 0);
+  EXPECT_EQ(sim_side_.receive(buffer), 0u);
+  link_.transmit_due(ecu_side_, 40, 0);
+  ASSERT_EQ(sim_side_.receive(buffer), 1u);
+  EXPECT_EQ(buffer[0].id, kTorqueId);
+}
+
 TEST_F(EcuLinkTest, TorqueFrameCarriesValuesCounterAndCrc) {
   EcuCommand command;
   command.drive_torque_Nm = {-10.5, 0.0, 100.0, 2000.0};

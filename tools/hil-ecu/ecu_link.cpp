@@ -37,6 +37,7 @@ EcuLink::EcuLink(const dbc::Database& database, const E2eSettings& e2e)
     tx_[m].emplace(message, e2e_for(e2e, message.name));
     cycle_ms_[m] = message.cycle_time_ms.value_or(10);
     if (cycle_ms_[m] == 0) cycle_ms_[m] = 10;
+    next_due_ms_[m] = static_cast<std::int64_t>(m);
   }
   for (std::size_t w = 0; w < kWheels; ++w) {
     torque_signal_[w] = tx_[kTorque]->signal(std::string("TorqueCmd_") + kWheelSuffix[w]);
@@ -97,11 +98,11 @@ void EcuLink::set_command(const EcuCommand& command) noexcept {
 void EcuLink::transmit_due(can::Bus& bus, std::int64_t elapsed_ms, std::int64_t now_ns) noexcept {
   for (std::size_t m = 0; m < kCommandMessages; ++m) {
     // Phase-staggered by one ms per message so that they do not leave in one burst.
+    // A late tick sends a due message once and moves on to its next future due time:
+    // never a burst of catch-up frames.
+    if (elapsed_ms < next_due_ms_[m]) continue;
     const auto cycle = static_cast<std::int64_t>(cycle_ms_[m]);
-    if ((elapsed_ms - static_cast<std::int64_t>(m)) % cycle != 0 ||
-        elapsed_ms < static_cast<std::int64_t>(m)) {
-      continue;
-    }
+    next_due_ms_[m] += cycle * ((elapsed_ms - next_due_ms_[m]) / cycle + 1);
     if (!faults_.before_build(m, elapsed_ms, tx_[m]->e2e())) continue;
     can::Frame frame = tx_[m]->build();
     faults_.after_build(m, frame);

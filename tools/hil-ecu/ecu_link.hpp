@@ -73,8 +73,9 @@ class EcuLink {
   EcuLink(const dbc::Database& database, const E2eSettings& e2e);
 
   void set_command(const EcuCommand& command) noexcept;
-  // Sends the command messages due at elapsed_ms (ms since the start, one call per ms),
-  // plus any unknown-id burst frames. now_ns: the time recorded for the frames.
+  // Sends the command messages due at elapsed_ms (ms since the start, one call per ms;
+  // after a late call each overdue message is sent once), plus any unknown-id burst frames. now_ns:
+  // the time recorded for the frames.
   void transmit_due(can::Bus& bus, std::int64_t elapsed_ms, std::int64_t now_ns) noexcept;
   // Drains the bus; now_ns is recorded as the receive time (one clock for sends and receives).
   void receive(can::Bus& bus, std::int64_t now_ns) noexcept;
@@ -103,6 +104,7 @@ class EcuLink {
   std::array<std::optional<TxMessage>, kCommandMessages> tx_;
   std::array<std::uint32_t, kCommandMessages> cycle_ms_{};
   std::array<std::int64_t, kCommandMessages> last_sent_ns_{-1, -1, -1};
+  std::array<std::int64_t, kCommandMessages> next_due_ms_{};
   std::uint8_t last_torque_counter_ = 0;
   std::size_t torque_counter_signal_ = 0;
   std::array<std::size_t, kWheels> torque_signal_{}, brake_signal_{};

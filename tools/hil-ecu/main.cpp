@@ -408,10 +408,16 @@ int main(int argc, char** argv) {
       return from >= 0 && to >= 0 ? static_cast<double>(to - from) * 1e-6 : -1.0;
     };
     const double detect_ms = ms(s.last_frame_before_ns, s.timed_out_seen_ns);
-    std::printf("  silence %zu: torque timeout reported %.1f ms after the last TorqueCmd%s\n", i,
-                detect_ms, s.timed_out_seen_ns < 0 ? " (never reported)" : "");
+    const bool ticks_known = s.timed_out_tick >= 0 && s.last_accepted_tick >= 0;
+    const int reaction_ticks =
+        ticks_known ? (s.timed_out_tick - s.last_accepted_tick + 65536) % 65536 : -1;
+    std::printf(
+        "  silence %zu: torque timeout reported %d simulator ticks after it accepted the "
+        "last TorqueCmd (%.1f ms after sending it, on this side)%s\n",
+        i, reaction_ticks, detect_ms, s.timed_out_seen_ns < 0 ? " (never reported)" : "");
     silence_json += std::string(i ? ", " : "") +
                     "{\"timeout_reported_ms\": " + std::to_string(detect_ms) +
+                    ", \"reaction_ticks\": " + std::to_string(reaction_ticks) +
                     ", \"recovered\": " + (s.recovered_seen_ns >= 0 ? "true" : "false") + "}";
   }
   silence_json += "]";

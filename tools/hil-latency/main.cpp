@@ -247,18 +247,17 @@ int main(int argc, char** argv) {
       for (std::size_t b = 0; b < 8; ++b) probe.data[b] = static_cast<std::uint8_t>(i >> (8 * b));
       socket->send(probe);
       std::int64_t probe_sent_ns = -1;
-      const bool answered =
-          wait_for(*socket, ticker.deadline_ns() + period_ns * 3 / 10,
-                   [&](const hil::latency::TimedFrame& f) {
-                     if (f.frame.data != probe.data) return false;
-                     if (f.own && f.frame.id == probe_id) {
-                       probe_sent_ns = f.kernel_ns;
-                     } else if (!f.own && f.frame.id == probe_id + 1 && probe_sent_ns >= 0) {
-                       baseline.add(f.kernel_ns - probe_sent_ns);
-                       return true;
-                     }
-                     return false;
-                   });
+      const bool answered = wait_for(
+          *socket, ticker.deadline_ns() + period_ns / 2, [&](const hil::latency::TimedFrame& f) {
+            if (f.frame.data != probe.data) return false;
+            if (f.own && f.frame.id == probe_id) {
+              probe_sent_ns = f.kernel_ns;
+            } else if (!f.own && f.frame.id == probe_id + 1 && probe_sent_ns >= 0) {
+              baseline.add(f.kernel_ns - probe_sent_ns);
+              return true;
+            }
+            return false;
+          });
       if (!answered) baseline.add_lost();
     }
     const hil::can::Frame command = torque->build();
@@ -267,17 +266,18 @@ int main(int argc, char** argv) {
     socket->send(brake->build());
     socket->send(steer->build());
     std::int64_t sent_ns = -1;
-    const bool echoed = wait_for(
-        *socket, ticker.deadline_ns() + period_ns * 9 / 10, [&](const hil::latency::TimedFrame& f) {
-          if (f.own && f.frame.id == command.id) {
-            sent_ns = f.kernel_ns;
-          } else if (!f.own && f.frame.id == status->message().id && sent_ns >= 0 &&
-                     status->accept(f.frame) && status->raw(echo_signal) == counter) {
-            sim.add(f.kernel_ns - sent_ns);
-            return true;
-          }
-          return false;
-        });
+    const bool echoed =
+        wait_for(*socket, ticker.deadline_ns() + period_ns * 95 / 100,
+                 [&](const hil::latency::TimedFrame& f) {
+                   if (f.own && f.frame.id == command.id) {
+                     sent_ns = f.kernel_ns;
+                   } else if (!f.own && f.frame.id == status->message().id && sent_ns >= 0 &&
+                              status->accept(f.frame) && status->raw(echo_signal) == counter) {
+                     sim.add(f.kernel_ns - sent_ns);
+                     return true;
+                   }
+                   return false;
+                 });
     if (!echoed) sim.add_lost();
   }
   g_stop.store(true);
