@@ -26,6 +26,7 @@ install(FILES ${PROJECT_SOURCE_DIR}/docs/usage.md ${PROJECT_SOURCE_DIR}/docs/sys
 # `systemd-analyze verify` on the units as installed (staged with DESTDIR); needs
 # the hil-sim binary because verify checks that ExecStart is executable.
 if(HIL_BUILD_TESTS AND TARGET hil-sim)
+  enable_testing()  # this directory is added before the top level enables testing
   add_test(NAME systemd_units_verify
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/verify-units ${PROJECT_BINARY_DIR}
                    ${HIL_SYSTEMD_UNIT_DIR} ${HIL_SIM_BINARY})
