@@ -8,6 +8,7 @@ hil_gtest(NAME test_ecu_controllers SOURCES test_controllers.cpp LIBS hil_ecu_co
 hil_gtest(NAME test_ecu_faults_and_stats SOURCES test_faults_and_stats.cpp
           LIBS hil_ecu_core hil_latency_core)
 hil_gtest(NAME test_ecu_link SOURCES test_ecu_link.cpp LIBS hil_ecu_core)
+hil_gtest(NAME test_ecu_e2e_settings SOURCES test_e2e_settings.cpp LIBS hil_ecu_core)
 
 # Integration tests with hil-sim on real vcan (inside tests/vm/run-in-vm where the
 # kernel has none); each creates its own vcan interface.
