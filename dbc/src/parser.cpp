@@ -1,6 +1,7 @@
 // Statement parser of the DBC format: one function per keyword. Statements that
 // refer to messages by id are collected in ParseState and applied afterwards.
 #include <cctype>
+#include <cmath>
 #include <fstream>
 #include <string>
 
@@ -384,7 +385,7 @@ class Parser {
       s_.skip_space();
       const Position at = s_.position();
       const double raw = s_.number("a raw value");
-      if (raw != static_cast<double>(static_cast<std::int64_t>(raw))) {
+      if (!(std::fabs(raw) < 9.2e18) || raw != std::trunc(raw)) {
         s_.fail_at(at, "expected an integer raw value");
       }
       v.raw = static_cast<std::int64_t>(raw);
@@ -499,8 +500,13 @@ Database parse_file(const std::filesystem::path& path) {
                          " MB, found " + std::to_string(size >> 20) + " MB");
   }
   std::string text;
-  if (!ec) text.reserve(static_cast<std::size_t>(size));
-  text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (!ec) {
+    text.resize(static_cast<std::size_t>(size));
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+  } else {
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
   if (in.bad()) throw ParseError(name, 0, 0, "read error");
   return parse_string(text, name);
 }
