@@ -49,6 +49,8 @@ class BackgroundProcess {
   bool running() const { return pid_ > 0; }
   // Waits for exit (no signal); returns the exit status, -1 if killed or not started.
   int wait();
+  // SIGTERM, then waits; the process may flush and exit cleanly.
+  void stop();
 
  private:
   pid_t pid_ = -1;
@@ -59,7 +61,7 @@ std::string temp_path(const std::string& stem);
 
 // Polls `condition` every millisecond until true or `limit` passes (a hang guard only).
 bool eventually(const std::function<bool()>& condition,
-                std::chrono::milliseconds limit = std::chrono::seconds(30));
+                std::chrono::milliseconds limit = std::chrono::seconds(120));
 
 std::int64_t realtime_ns();
 
