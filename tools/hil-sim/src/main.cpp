@@ -40,7 +40,7 @@ constexpr const char* kDescription =
     "checksum and counter), steps the model, and sends wheel speeds, IMU, vehicle state,\n"
     "its own status and the simulated restbus nodes' messages, each at its cycle time.\n"
     "The signal map, the DBC, the vehicle, the period and the interface come from the\n"
-    "configuration file (default: config/hil.yaml); options given here override it.\n\n"
+    "configuration file given with --config; options given here override it.\n\n"
     "Real time: SCHED_FIFO at loop.priority, mlockall, prefaulted memory, optional CPU\n"
     "affinity (needs root or CAP_SYS_NICE + CAP_IPC_LOCK). Without them hil-sim prints one\n"
     "warning and runs best-effort, unless --require-rt is given.\n\n"
