@@ -40,6 +40,8 @@ void print_final_report(std::ostream& out, const rt::Snapshot& s, const rt::SimC
   out << "  bus: " << can::to_string(s.bus_state) << ", rx dropped by kernel "
       << s.bus.rx_dropped_by_kernel << ", tx dropped " << s.bus.tx_dropped << ", reconnects "
       << s.bus.reconnects << "\n";
+  out << "  vehicle: speed over ground " << s.outputs.speed_over_ground_mps << " m/s, model time "
+      << s.outputs.time_s << " s\n";
   out << "  commands: applied " << s.commands_applied << ", rejected " << s.commands_rejected
       << "\n";
 }

@@ -90,20 +90,21 @@ class LoopThread {
     std::future<hil::rt::RealtimeReport> report = report_promise.get_future();
     std::promise<bool> go_promise;
     std::future<bool> go = go_promise.get_future();
-    thread_ = std::thread([&, this] {
-      hil::rt::RealtimeOptions options;
-      options.priority = config_.loop.priority;
-      options.cpu = config_.loop.cpu;
-      report_promise.set_value(hil::rt::apply_realtime(options));
-      if (!go.get()) return;
-      hil::rt::LoopConfig loop_config;
-      loop_config.period_ns = config_.loop.period_ns;
-      loop_config.fault_after_consecutive_misses = config_.loop.fault_after_consecutive_misses;
-      hil::rt::MonotonicClock clock;
-      hil::rt::PeriodicLoop loop(clock, loop_config);
-      loop.run(engine_, stop_, tick_limit_);
-      finished_.store(true);
-    });
+    thread_ = std::thread(
+        [this, report_promise = std::move(report_promise), go = std::move(go)]() mutable {
+          hil::rt::RealtimeOptions options;
+          options.priority = config_.loop.priority;
+          options.cpu = config_.loop.cpu;
+          report_promise.set_value(hil::rt::apply_realtime(options));
+          if (!go.get()) return;
+          hil::rt::LoopConfig loop_config;
+          loop_config.period_ns = config_.loop.period_ns;
+          loop_config.fault_after_consecutive_misses = config_.loop.fault_after_consecutive_misses;
+          hil::rt::MonotonicClock clock;
+          hil::rt::PeriodicLoop loop(clock, loop_config);
+          loop.run(engine_, stop_, tick_limit_);
+          finished_.store(true);
+        });
     hil::rt::RealtimeReport result = report.get();
     go_promise.set_value(proceed(result));
     return result;

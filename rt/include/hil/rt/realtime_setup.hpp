@@ -16,7 +16,7 @@ struct RealtimeOptions {
   std::size_t stack_prefault_bytes = 256 * 1024;
   std::size_t heap_prefault_bytes = 8 * 1024 * 1024;
   // Soft RLIMIT_RTTIME: CPU time a FIFO thread may use without blocking (0: leave as is).
-  long rttime_limit_us = 500'000;
+  long rttime_limit_us = 2'000'000;
 };
 
 struct RealtimeReport {
