@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine_rig.hpp"
+#include "fixed_queue_bus.hpp"
 #include "hil/model/vehicle_factory.hpp"
 #include "hil/rt/periodic_loop.hpp"
 
@@ -101,32 +102,6 @@ int pthread_mutex_trylock(pthread_mutex_t* mutex) {
 
 namespace hil::rt::test {
 namespace {
-
-// A bus without locks or allocation: the ECU's frames are queued in a fixed
-// array, sent frames are only counted (SocketCanBus is the production bus).
-class FixedQueueBus final : public can::Bus {
- public:
-  std::size_t receive(std::span<can::Frame> out) override {
-    std::size_t n = 0;
-    while (n < out.size() && head_ != tail_) out[n++] = queue_[tail_++ % queue_.size()];
-    counters_.rx_frames += n;
-    return n;
-  }
-  can::SendResult send(const can::Frame&) override {
-    ++counters_.tx_frames;
-    return can::SendResult::kSent;
-  }
-  void poll() override {}
-  can::BusState state() const override { return can::BusState::kUp; }
-  const can::BusCounters& counters() const override { return counters_; }
-  void inject(const can::Frame& frame) { queue_[head_++ % queue_.size()] = frame; }
-
- private:
-  std::array<can::Frame, 64> queue_{};
-  std::size_t head_ = 0;
-  std::size_t tail_ = 0;
-  can::BusCounters counters_;
-};
 
 // Before each engine tick, the ECU's pre-encoded frames arrive every 10 ticks;
 // commands come in now and then.
