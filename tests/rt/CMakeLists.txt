@@ -6,3 +6,5 @@ hil_gtest(NAME test_rt_vcan SOURCES test_vcan_hil_sim.cpp LIBS hil_rt LABELS vca
 target_compile_definitions(test_rt_vcan PRIVATE HIL_SIM_BINARY="$<TARGET_FILE:hil-sim>")
 add_dependencies(test_rt_vcan hil-sim)
 hil_gtest(NAME test_rt_timing SOURCES test_loop_timing.cpp LIBS hil_rt LABELS timing)
+hil_benchmark(NAME bench_loop SOURCES bench_loop.cpp LIBS hil_rt)
+set_tests_properties(bench_loop PROPERTIES ENVIRONMENT "HIL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
