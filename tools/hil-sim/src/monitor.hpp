@@ -26,7 +26,8 @@ class MonitorSink {
   virtual void on_stop(const rt::Snapshot& final_snapshot) = 0;
 };
 
-// The LCM publisher where hil-sim is built with it; otherwise a sink that only paces.
+// The LCM publisher (hil_monitor). Without LCM (no route, bad URL) it reports once
+// and only paces the monitor thread; the loop runs on regardless.
 std::unique_ptr<MonitorSink> make_monitor_sink(const MonitorOptions& options);
 
 }  // namespace hil::sim
