@@ -10,20 +10,19 @@ namespace hil::rt::test {
 namespace {
 
 // A small valid configuration; line numbers below refer to this text.
-const char* const
-    kBase =
-        "dbc: hil.dbc\n"                          // 1
-        "vehicle: vehicles/ctu_twintrack.yaml\n"  // 2
-        "inputs:\n"                               // 3
-        "  - message: ECU_TorqueCmd\n"            // 4
-        "    e2e: {algorithm: crc8_sae_j1850, counter: TorqueCmd_Counter, checksum: "
-        "TorqueCmd_CRC}\n"                                            // 5
-        "    signals:\n"                                              // 6
-        "      - {signal: TorqueCmd_FL, input: drive_torque_fl}\n"    // 7
-        "outputs:\n"                                                  // 8
-        "  - message: SIM_WheelSpeeds\n"                              // 9
-        "    signals:\n"                                              // 10
-        "      - {signal: WheelSpeed_FL, output: wheel_speed_fl}\n";  // 11
+const char* const kBase =
+    "dbc: hil.dbc\n"                          // 1
+    "vehicle: vehicles/ctu_twintrack.yaml\n"  // 2
+    "inputs:\n"                               // 3
+    "  - message: ECU_TorqueCmd\n"            // 4
+    "    e2e: {algorithm: crc8_sae_j1850, counter: TorqueCmd_Counter, checksum: "
+    "TorqueCmd_CRC}\n"                                            // 5
+    "    signals:\n"                                              // 6
+    "      - {signal: TorqueCmd_FL, input: drive_torque_fl}\n"    // 7
+    "outputs:\n"                                                  // 8
+    "  - message: SIM_WheelSpeeds\n"                              // 9
+    "    signals:\n"                                              // 10
+    "      - {signal: WheelSpeed_FL, output: wheel_speed_fl}\n";  // 11
 
 const std::filesystem::path kFile = source_dir() / "config" / "test_map.yaml";
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -34,6 +35,17 @@ std::string read_file(const std::filesystem::path& path) {
   return text.str();
 }
 
+// Kills a child left running when an assertion leaves the test early.
+struct ChildGuard {
+  pid_t pid = -1;
+  ~ChildGuard() {
+    if (pid > 0) {
+      kill(pid, SIGKILL);
+      waitpid(pid, nullptr, 0);
+    }
+  }
+};
+
 TEST(HilSimOnVcan, CommandedTorqueAcceleratesTheVehicleInTheWheelSpeedFrames) {
   ASSERT_EQ(std::system("ip link show vcan0 >/dev/null 2>&1 || "
                         "(ip link add dev vcan0 type vcan && ip link set vcan0 up)"),
@@ -59,13 +71,23 @@ TEST(HilSimOnVcan, CommandedTorqueAcceleratesTheVehicleInTheWheelSpeedFrames) {
                             .c_str()),
             0);
   const std::filesystem::path sim_out = dir / "hil-sim.out";
-  int sim_status = -1;
-  std::thread sim([&] {
-    sim_status = std::system((std::string(HIL_SIM_BINARY) + " --config " + config_file.string() +
-                              " --interface vcan0 --duration 6 > " + sim_out.string() + " 2>&1")
-                                 .c_str());
-  });
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  // Runs until SIGINT, which must stop it cleanly with its statistics.
+  const pid_t sim = fork();
+  ASSERT_GE(sim, 0);
+  if (sim == 0) {
+    std::freopen(sim_out.c_str(), "w", stdout);
+    std::freopen(sim_out.c_str(), "a", stderr);
+    execl(HIL_SIM_BINARY, HIL_SIM_BINARY, "--config", config_file.c_str(), "--interface", "vcan0",
+          "--no-lcm", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ChildGuard guard{sim};
+  // Up once its wheel-speed frames appear (start-up is slow in an emulated guest).
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (read_file(dump).find("200#") == std::string::npos) {
+    ASSERT_LT(std::chrono::steady_clock::now(), give_up) << read_file(sim_out);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
 
   const dbc::Database database = dbc::parse_file(config.dbc_file);
   EcuMessage torque(*database.find("ECU_TorqueCmd"), config.inputs[0].e2e);
@@ -84,10 +106,14 @@ TEST(HilSimOnVcan, CommandedTorqueAcceleratesTheVehicleInTheWheelSpeedFrames) {
     }
   }
   ASSERT_EQ(std::system(("canplayer -I " + commands.string() + " vcan0=vcan0").c_str()), 0);
-  sim.join();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  kill(sim, SIGINT);
+  int sim_status = -1;
+  waitpid(sim, &sim_status, 0);
+  guard.pid = -1;
   const std::string sim_text = read_file(sim_out);
   ASSERT_TRUE(WIFEXITED(sim_status) && WEXITSTATUS(sim_status) == 0) << sim_text;
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_NE(sim_text.find("ticks executed"), std::string::npos) << sim_text;
   const pid_t candump = static_cast<pid_t>(std::stol(read_file(pid_file)));
   kill(candump, SIGINT);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -108,12 +134,12 @@ TEST(HilSimOnVcan, CommandedTorqueAcceleratesTheVehicleInTheWheelSpeedFrames) {
     }
     speeds_kmh.push_back(decoder.decode("SIM_WheelSpeeds", "WheelSpeed_RL", frame));
   }
-  // 6 s at one frame per 10 ms, whatever the guest's timing did to single ticks.
-  // (Fewer where a slow guest made the loop skip deadlines.)
-  ASSERT_GT(speeds_kmh.size(), 200U) << sim_text;
+  // 10 ms cycle over several seconds; an emulated guest skips many deadlines (each
+  // message at most once per executed tick), so only a loose lower bound.
+  ASSERT_GT(speeds_kmh.size(), 50U) << sim_text;
   EXPECT_LT(speeds_kmh.front(), 0.5);
-  // 1000 Nm at the wheels, even for the 1.5 s an emulated guest may manage to
-  // replay: beyond 5 km/h for any passenger car (about 2 m/s^2 for 1.5 t).
+  // 1000 Nm at the wheels for the 3 s of commands: about 2 m/s^2 for a 1.5 t car,
+  // so well beyond 5 km/h (20 km/h on time; the margin is for an emulated guest).
   const double top_kmh = *std::max_element(speeds_kmh.begin(), speeds_kmh.end());
   EXPECT_GT(top_kmh, 5.0) << sim_text;
   EXPECT_NE(sim_text.find("rejected: 0 "), std::string::npos) << sim_text;

@@ -72,6 +72,7 @@ struct Options {
   bool require_rt = false;
   std::string lcm_url;
   bool lcm_can = false;
+  bool no_lcm = false;
   int priority = -1;
   int cpu = -2;
   bool check_only = false;
@@ -173,6 +174,7 @@ int run(const Options& options) {
   monitor_options.lcm_url = options.lcm_url;
   monitor_options.publish_can = options.lcm_can;
   monitor_options.loop_period_s = static_cast<double>(config.loop.period_ns) * 1e-9;
+  monitor_options.enabled = !options.no_lcm;
   std::unique_ptr<hil::sim::MonitorSink> sink = hil::sim::make_monitor_sink(monitor_options);
   handoff->frames.enable(sink->frames_wanted());
 
@@ -276,6 +278,10 @@ int main(int argc, char** argv) {
       "--lcm-url", options.lcm_url,
       "LCM URL for HIL_STATE/HIL_STATS/HIL_COMMAND (default: udpm://239.255.76.67:7667?ttl=0)");
   app.add_flag("--lcm-can", options.lcm_can, "Also publish every frame on HIL_CAN");
+  app.add_flag("--no-lcm", options.no_lcm,
+               "Run without LCM monitoring (no HIL_STATE/HIL_STATS, no HIL_COMMAND)")
+      ->excludes("--lcm-url")
+      ->excludes("--lcm-can");
   app.add_flag("--check", options.check_only,
                "Validate the configuration against the DBC and the vehicle file, then exit");
   try {

@@ -1,5 +1,7 @@
 #include "monitor.hpp"
 
+#include <thread>
+
 #include "hil/monitor/lcm_publisher.hpp"
 
 namespace hil::sim {
@@ -41,9 +43,22 @@ class LcmSink final : public MonitorSink {
   monitor::LcmPublisher publisher_;
 };
 
+// --no-lcm: nothing to publish, nothing to receive; keeps the monitor thread's pace.
+class PacingSink final : public MonitorSink {
+ public:
+  bool frames_wanted() const override { return false; }
+  void on_snapshot(const rt::Snapshot&) override {}
+  void on_frame(const rt::FrameRecord&, std::uint64_t) override {}
+  void poll(int timeout_ms, rt::CommandQueue&) override {
+    std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms));
+  }
+  void on_stop(const rt::Snapshot&) override {}
+};
+
 }  // namespace
 
 std::unique_ptr<MonitorSink> make_monitor_sink(const MonitorOptions& options) {
+  if (!options.enabled) return std::make_unique<PacingSink>();
   return std::make_unique<LcmSink>(options);
 }
 

@@ -11,6 +11,7 @@
 namespace hil::sim {
 
 struct MonitorOptions {
+  bool enabled = true;  // false: no publisher, the monitor thread only paces itself
   std::string lcm_url;  // empty: the publisher's default
   bool publish_can = false;
   double loop_period_s = 1e-3;
@@ -26,8 +27,8 @@ class MonitorSink {
   virtual void on_stop(const rt::Snapshot& final_snapshot) = 0;
 };
 
-// The LCM publisher (hil_monitor). Without LCM (no route, bad URL) it reports once
-// and only paces the monitor thread; the loop runs on regardless.
+// The LCM publisher (hil_monitor), unless disabled. Without LCM (no route, bad URL)
+// it reports once and only paces the monitor thread; the loop runs on regardless.
 std::unique_ptr<MonitorSink> make_monitor_sink(const MonitorOptions& options);
 
 }  // namespace hil::sim
