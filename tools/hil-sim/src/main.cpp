@@ -40,7 +40,7 @@ constexpr const char* kDescription =
     "checksum and counter), steps the model, and sends wheel speeds, IMU, vehicle state,\n"
     "its own status and the simulated restbus nodes' messages, each at its cycle time.\n"
     "The signal map, the DBC, the vehicle, the period and the interface come from the\n"
-    "configuration file (default: config/hil.yaml); options given here override it.\n\n"
+    "configuration file given with --config; options given here override it.\n\n"
     "Real time: SCHED_FIFO at loop.priority, mlockall, prefaulted memory, optional CPU\n"
     "affinity (needs root or CAP_SYS_NICE + CAP_IPC_LOCK). Without them hil-sim prints one\n"
     "warning and runs best-effort, unless --require-rt is given.\n\n"
@@ -72,6 +72,7 @@ struct Options {
   bool require_rt = false;
   std::string lcm_url;
   bool lcm_can = false;
+  bool no_lcm = false;
   int priority = -1;
   int cpu = -2;
   bool check_only = false;
@@ -90,20 +91,21 @@ class LoopThread {
     std::future<hil::rt::RealtimeReport> report = report_promise.get_future();
     std::promise<bool> go_promise;
     std::future<bool> go = go_promise.get_future();
-    thread_ = std::thread([&, this] {
-      hil::rt::RealtimeOptions options;
-      options.priority = config_.loop.priority;
-      options.cpu = config_.loop.cpu;
-      report_promise.set_value(hil::rt::apply_realtime(options));
-      if (!go.get()) return;
-      hil::rt::LoopConfig loop_config;
-      loop_config.period_ns = config_.loop.period_ns;
-      loop_config.fault_after_consecutive_misses = config_.loop.fault_after_consecutive_misses;
-      hil::rt::MonotonicClock clock;
-      hil::rt::PeriodicLoop loop(clock, loop_config);
-      loop.run(engine_, stop_, tick_limit_);
-      finished_.store(true);
-    });
+    thread_ = std::thread(
+        [this, report_promise = std::move(report_promise), go = std::move(go)]() mutable {
+          hil::rt::RealtimeOptions options;
+          options.priority = config_.loop.priority;
+          options.cpu = config_.loop.cpu;
+          report_promise.set_value(hil::rt::apply_realtime(options));
+          if (!go.get()) return;
+          hil::rt::LoopConfig loop_config;
+          loop_config.period_ns = config_.loop.period_ns;
+          loop_config.fault_after_consecutive_misses = config_.loop.fault_after_consecutive_misses;
+          hil::rt::MonotonicClock clock;
+          hil::rt::PeriodicLoop loop(clock, loop_config);
+          loop.run(engine_, stop_, tick_limit_);
+          finished_.store(true);
+        });
     hil::rt::RealtimeReport result = report.get();
     go_promise.set_value(proceed(result));
     return result;
@@ -172,6 +174,7 @@ int run(const Options& options) {
   monitor_options.lcm_url = options.lcm_url;
   monitor_options.publish_can = options.lcm_can;
   monitor_options.loop_period_s = static_cast<double>(config.loop.period_ns) * 1e-9;
+  monitor_options.enabled = !options.no_lcm;
   std::unique_ptr<hil::sim::MonitorSink> sink = hil::sim::make_monitor_sink(monitor_options);
   handoff->frames.enable(sink->frames_wanted());
 
@@ -275,6 +278,10 @@ int main(int argc, char** argv) {
       "--lcm-url", options.lcm_url,
       "LCM URL for HIL_STATE/HIL_STATS/HIL_COMMAND (default: udpm://239.255.76.67:7667?ttl=0)");
   app.add_flag("--lcm-can", options.lcm_can, "Also publish every frame on HIL_CAN");
+  app.add_flag("--no-lcm", options.no_lcm,
+               "Run without LCM monitoring (no HIL_STATE/HIL_STATS, no HIL_COMMAND)")
+      ->excludes("--lcm-url")
+      ->excludes("--lcm-can");
   app.add_flag("--check", options.check_only,
                "Validate the configuration against the DBC and the vehicle file, then exit");
   try {
