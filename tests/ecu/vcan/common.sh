@@ -19,8 +19,9 @@ cleanup() {
 }
 trap cleanup EXIT
 start_sim() {  # start_sim SECONDS: hil-sim on our interface, its output in $out/hil-sim.log
-  # --priority 0: hil-sim at SCHED_FIFO 80 segfaults in the QEMU guest (reported to rt).
-  "$hil_sim" --config config/hil.yaml --interface "$iface" --duration "$1" --priority 0 \
+  # --priority 0: on shared (virtual) machines a SCHED_FIFO 80 loop that cannot keep up
+  # starves everything else, this test included; --no-lcm: nothing here reads LCM.
+  "$hil_sim" --config config/hil.yaml --interface "$iface" --duration "$1" --priority 0 --no-lcm \
     >"$out/hil-sim.log" 2>&1 &
   sim_pid=$!
   started+=("$sim_pid")

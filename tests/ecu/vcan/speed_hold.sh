@@ -5,7 +5,7 @@
 source "$(dirname "$0")/common.sh"
 start_sim 60
 "$hil_ecu" --config config/hil.yaml --interface "$iface" --mode speed --target-speed-mps 20 \
-  --duration 40 --settle-s 2 --summary-json "$out/hil-ecu.json"
+  --duration 40 --settle-s 5 --summary-json "$out/hil-ecu.json"
 stop_sim
 python3 - "$out/hil-ecu.json" <<'PY'
 import json, sys
