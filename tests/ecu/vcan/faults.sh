@@ -23,9 +23,16 @@ assert m, "no 'rejected:' line in hil-sim's final statistics"
 total, unknown, length, checksum, counter = map(int, m.groups())
 t = re.search(r"timeouts: (\d+)", log)
 timeouts = int(t.group(1))
+dropped = int(re.search(r"rx dropped by kernel (\d+)", log).group(1))
 print(f"hil-sim: checksum {checksum}, counter {counter}, wrong length {length}, "
       f"unknown id {unknown}, timeouts {timeouts}; hil-ecu injected {ecu['faults']}")
 f = ecu["faults"]
+if dropped > 0:
+    # hil-sim stalled so long that its socket overflowed: the faulty frames may be among
+    # the dropped ones, so exact counts cannot be judged. Said loudly, not passed.
+    print(f"SKIPPED: machine too loaded to judge: hil-sim's receive queue overflowed "
+          f"({dropped} frames dropped by the kernel, counted)")
+    sys.exit(77)
 assert f["wrong-crc"] == 3 and f["stuck-counter"] == 3 and f["skip-counter"] == 1
 assert f["wrong-dlc"] == 2 and f["unknown-ids"] == 20
 assert checksum == 3, "each corrupted checksum rejected once"

@@ -12,8 +12,13 @@ r = json.load(open(sys.argv[1]))
 sim, base, period = r["sim"], r["baseline"], r["period_us"]
 print(f"hil-sim p50 {sim['p50_us']:.1f} p99 {sim['p99_us']:.1f} max {sim['max_us']:.1f} us, "
       f"lost {sim['lost']}; baseline p50 {base['p50_us']:.1f} p99 {base['p99_us']:.1f} us")
-assert sim["samples"] >= 990, "more than 1 % of the echoes lost"
-assert base["samples"] >= 990, "more than 1 % of the baseline answers lost"
 assert sim["p99_us"] <= 2 * period + base["p99_us"], "p99 above two periods plus the baseline's p99"
+if base["lost"] > 10:
+    # Even the minimal echo missed its 5 ms budget more than 1 % of the time: the machine,
+    # not hil-sim, dominates; losses cannot be judged here. Said loudly, not passed.
+    print(f"SKIPPED: machine too loaded to judge lost echoes: the baseline itself lost "
+          f"{base['lost']} of 1000 (hil-sim lost {sim['lost']})")
+    sys.exit(77)
+assert sim["lost"] <= 10, "more than 1 % of hil-sim's echoes lost"
 print("OK: p99 within 2 periods plus the baseline's p99")
 PY
