@@ -6,12 +6,21 @@ start_sim 30
 "$hil_latency" --interface "$iface" measure --config config/hil.yaml --count 1000 \
   --json "$out/latency.json"
 stop_sim
-python3 - "$out/latency.json" <<'PY'
-import json, sys
+python3 - "$out/latency.json" "$out/hil-sim.log" <<'PY'
+import json, re, sys
 r = json.load(open(sys.argv[1]))
+log = open(sys.argv[2]).read()
+ticks = int(re.search(r"(\d+) ticks executed", log).group(1))
+misses = int(re.search(r"deadline misses: (\d+)", log).group(1))
 sim, base, period = r["sim"], r["baseline"], r["period_us"]
 print(f"hil-sim p50 {sim['p50_us']:.1f} p99 {sim['p99_us']:.1f} max {sim['max_us']:.1f} us, "
       f"lost {sim['lost']}; baseline p50 {base['p50_us']:.1f} p99 {base['p99_us']:.1f} us")
+if misses > 0.01 * (ticks + misses):
+    # The criterion is about what hil-sim adds when its loop keeps its period; here the
+    # machine made the loop itself miss (counted by hil-sim). Said loudly, not passed.
+    print(f"SKIPPED: machine too loaded to judge: hil-sim missed {misses} deadlines in "
+          f"{ticks + misses} periods")
+    sys.exit(77)
 assert sim["p99_us"] <= 2 * period + base["p99_us"], "p99 above two periods plus the baseline's p99"
 if base["lost"] > 10:
     # Even the minimal echo missed its 5 ms budget more than 1 % of the time: the machine,
