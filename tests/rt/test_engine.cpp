@@ -412,5 +412,72 @@ TEST(Engine, FrameMirrorRecordsBothDirections) {
   EXPECT_EQ(sent, static_cast<int>(rig.seen.size()));
 }
 
+OutputSignalConfig& output_signal(SimConfig& config, const std::string& message,
+                                  const std::string& signal) {
+  for (OutputMessageConfig& o : config.outputs) {
+    for (OutputSignalConfig& sc : o.signals) {
+      if (o.message == message && sc.signal == signal) return sc;
+    }
+  }
+  throw std::runtime_error("no such output signal in hil.yaml: " + signal);
+}
+
+TEST(Engine, HundredMicrosecondPeriodKeepsCycleTimesInMilliseconds) {
+  SimConfig config = load_sim_config(source_dir() / "config" / "hil.yaml");
+  config.loop.period_ns = 100'000;
+  EngineRig rig(config);
+  rig.ticks(1000);  // 100 ms
+  const std::vector<SeenFrame> ws = rig.frames_with_id(rig.id_of("SIM_WheelSpeeds"));
+  ASSERT_EQ(ws.size(), 10U);
+  for (std::size_t i = 1; i < ws.size(); ++i) EXPECT_EQ(ws[i].tick - ws[i - 1].tick, 100U);
+  EXPECT_EQ(rig.frames_with_id(rig.id_of("SIM_Status")).size(), 100U);  // 1 ms
+  EXPECT_NEAR(rig.model.total_time_s, 0.1, 1e-12);
+}
+
+TEST(Engine, SensorDelayShiftsTheSignalByItsTicks) {
+  SimConfig config = load_sim_config(source_dir() / "config" / "hil.yaml");
+  output_signal(config, "SIM_Imu1", "Imu_AccelX").realism.delay_ticks = 5;
+  EngineRig rig(config);
+  rig.model.out.imu_specific_force_mps2.x() = 1.0;
+  rig.ticks(20);
+  rig.model.out.imu_specific_force_mps2.x() = 3.0;  // a step sampled first in tick 20
+  rig.ticks(30);
+  // SIM_Imu1 leaves in ticks 1, 11, 21, 31, ...: the step shows from tick 25 on, so in tick 31.
+  for (const SeenFrame& f : rig.frames_with_id(rig.id_of("SIM_Imu1"))) {
+    const double expected = f.tick >= 25 ? 3.0 : 1.0;
+    EXPECT_NEAR(rig.decode("SIM_Imu1", "Imu_AccelX", f.frame), expected, 0.0005) << f.tick;
+  }
+}
+
+TEST(Engine, SensorBiasAndSeededNoiseHaveTheirStatistics) {
+  SimConfig config = load_sim_config(source_dir() / "config" / "hil.yaml");
+  SensorRealism& realism = output_signal(config, "SIM_Imu1", "Imu_YawRate").realism;
+  realism.bias = 2.0;       // deg/s
+  realism.noise_std = 0.5;  // deg/s
+  realism.seed = 42;
+  auto run = [&] {
+    EngineRig rig(config);
+    rig.ticks(20'000);  // 2000 frames
+    std::vector<double> values;
+    for (const SeenFrame& f : rig.frames_with_id(rig.id_of("SIM_Imu1"))) {
+      values.push_back(rig.decode("SIM_Imu1", "Imu_YawRate", f.frame));
+    }
+    return values;
+  };
+  const std::vector<double> a = run();
+  ASSERT_EQ(a.size(), 2000U);
+  double mean = 0.0;
+  for (double v : a) mean += v;
+  mean /= static_cast<double>(a.size());
+  double variance = 0.0;
+  for (double v : a) variance += (v - mean) * (v - mean);
+  const double std_dev = std::sqrt(variance / static_cast<double>(a.size() - 1));
+  // Standard error of the mean 0.5 / sqrt(2000) = 0.011; of the std about 0.008 (plus the
+  // 0.01 deg/s quantisation): 5 sigma bounds.
+  EXPECT_NEAR(mean, 2.0, 0.056);
+  EXPECT_NEAR(std_dev, 0.5, 0.04);
+  EXPECT_EQ(run(), a);  // the same seed gives the same run
+}
+
 }  // namespace
 }  // namespace hil::rt::test
