@@ -34,7 +34,7 @@ struct Engine::State {
 
   void apply_commands(TickResult& result);
   void apply_fault(const Command& command);
-  void receive(const TickContext& context);
+  void receive();
   void accept_frame(const can::Frame& frame);
   void update_inputs(double dt_s);
   void step_model(const TickContext& context);
@@ -43,7 +43,7 @@ struct Engine::State {
                       const LoopStats& stats) const;
   void transmit(const TickContext& context);
   void send(const can::Frame& frame, std::int64_t wall_ns);
-  void publish(const TickContext& context, const LoopStats& stats);
+  void publish(const TickContext& context);
 
   const SimConfig& config;
   SignalPlan plan;
@@ -144,7 +144,7 @@ void Engine::State::apply_fault(const Command& command) {
   }
 }
 
-void Engine::State::receive(const TickContext& context) {
+void Engine::State::receive() {
   const bool mirror = handoff.frames.enabled();
   std::size_t budget = kMaxFramesPerTick;
   while (budget > 0) {
@@ -161,7 +161,6 @@ void Engine::State::receive(const TickContext& context) {
     budget -= got;
     if (got < wanted) break;
   }
-  (void)context;
 }
 
 void Engine::State::accept_frame(const can::Frame& frame) {
@@ -484,7 +483,7 @@ void Engine::State::transmit(const TickContext& context) {
   }
 }
 
-void Engine::State::publish(const TickContext& context, const LoopStats& stats) {
+void Engine::State::publish(const TickContext& context) {
   snapshot.tick = context.tick;
   snapshot.monotonic_ns = context.deadline_ns;
   snapshot.wall_time_ns = context.wall_ns;
@@ -496,7 +495,6 @@ void Engine::State::publish(const TickContext& context, const LoopStats& stats) 
   snapshot.paused = paused;
   snapshot.model_rejected_steps = model.rejected_steps();
   snapshot.frames_mirror_dropped = handoff.frames.dropped();
-  (void)stats;
   handoff.snapshots.write_slot() = snapshot;
   handoff.snapshots.publish();
 }
@@ -521,7 +519,7 @@ TickResult Engine::on_tick(const TickContext& context, const LoopStats& stats) {
     s.snapshot.loop.consecutive_misses = 0;
   }
   s.bus.poll();
-  s.receive(context);
+  s.receive();
   const double dt_s =
       static_cast<double>(context.periods) * static_cast<double>(context.period_ns) * 1e-9;
   s.update_inputs(dt_s);
@@ -538,7 +536,7 @@ TickResult Engine::on_tick(const TickContext& context, const LoopStats& stats) {
   }
   s.sample_outputs(context, s.snapshot.loop);
   s.transmit(context);
-  s.publish(context, stats);
+  s.publish(context);
   return result;
 }
 
