@@ -9,3 +9,83 @@ hil_gtest(NAME test_dbc
           test_e2e.cpp test_large_input.cpp
   LIBS hil_dbc)
 target_compile_definitions(test_dbc PRIVATE ${HIL_DBC_TEST_DEFS})
+
+# Its own executable: it replaces the global operator new.
+hil_gtest(NAME test_dbc_no_allocation SOURCES test_no_allocation.cpp LIBS hil_dbc)
+target_compile_definitions(test_dbc_no_allocation PRIVATE ${HIL_DBC_TEST_DEFS})
+
+# The hil-dbc tool on known input; expected output checked by hand against the
+# frames of test_codec.cpp.
+if(TARGET hil-dbc)
+  set(HIL_DBC_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  add_test(NAME hil_dbc_decode_sample
+    COMMAND sh -c "\"$1\" decode \"$2/codec_cases.dbc\" \"$2/sample.log\" | diff -u \"$2/sample.decoded\" -"
+            sh $<TARGET_FILE:hil-dbc> ${HIL_DBC_DATA})
+  add_test(NAME hil_dbc_decode_bad_lines_exit_3
+    COMMAND sh -c "printf '100#C0\\nnot a frame\\n' | \"$1\" decode \"$2/codec_cases.dbc\"; test $? -eq 3"
+            sh $<TARGET_FILE:hil-dbc> ${HIL_DBC_DATA})
+  add_test(NAME hil_dbc_encode_torque
+    COMMAND $<TARGET_FILE:hil-dbc> encode ${PROJECT_SOURCE_DIR}/config/hil.dbc ECU_TorqueCmd
+            TorqueCmd_FL=100 TorqueCmd_FR=-0.25)
+  # 100 Nm / 0.5 = raw 200 = 0xC8; -0.25 / 0.5 = -0.5 rounds half to even: 0.
+  set_tests_properties(hil_dbc_encode_torque PROPERTIES PASS_REGULAR_EXPRESSION "^100#C800000000000000\n$")
+  add_test(NAME hil_dbc_encode_extended_value_name
+    COMMAND $<TARGET_FILE:hil-dbc> encode ${HIL_DBC_DATA}/codec_cases.dbc J1939Speed Selector=High Speed=64)
+  set_tests_properties(hil_dbc_encode_extended_value_name PROPERTIES
+    PASS_REGULAR_EXPRESSION "^18FEF1FE#0200400000000000\n$")
+  add_test(NAME hil_dbc_parse_error_exit_1
+    COMMAND sh -c "\"$1\" dump \"$2/bad_byte_order.dbc\" 2>&1; test $? -eq 1"
+            sh $<TARGET_FILE:hil-dbc> ${HIL_DBC_DATA})
+  set_tests_properties(hil_dbc_parse_error_exit_1 PROPERTIES PASS_REGULAR_EXPRESSION
+    "bad_byte_order.dbc:2:14: expected byte order 0 \\(Motorola\\) or 1 \\(Intel\\), found '3'")
+  add_test(NAME hil_dbc_help COMMAND $<TARGET_FILE:hil-dbc> --help)
+  set_tests_properties(hil_dbc_help PROPERTIES PASS_REGULAR_EXPRESSION "EXIT STATUS")
+  set_tests_properties(hil_dbc_decode_sample hil_dbc_decode_bad_lines_exit_3 hil_dbc_encode_torque
+    hil_dbc_encode_extended_value_name hil_dbc_parse_error_exit_1 hil_dbc_help PROPERTIES LABELS unit)
+endif()
+
+# Independent oracle: canmatrix reads the same raw values (Debian's python3-canmatrix
+# lives in the system interpreter, so prefer /usr/bin/python3 over any other on PATH).
+find_program(HIL_SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(HIL_SYSTEM_PYTHON3 NAMES python3)
+if(TARGET hil-dbc AND HIL_SYSTEM_PYTHON3)
+  add_test(NAME dbc_canmatrix_oracle
+    COMMAND ${HIL_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/canmatrix_oracle.py
+            --hil-dbc $<TARGET_FILE:hil-dbc> --frames 200 --random-messages 40
+            ${PROJECT_SOURCE_DIR}/config/hil.dbc ${HIL_DBC_DATA}/codec_cases.dbc
+            ${HIL_DBC_DATA}/sloppy.dbc)
+  set_tests_properties(dbc_canmatrix_oracle PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+endif()
+
+# libFuzzer targets (clang, HIL_FUZZ=ON): the DBC library is compiled once more
+# with coverage instrumentation; each target runs for a bounded time from the
+# committed seeds, writing what it finds into the build tree, not the sources.
+if(HIL_FUZZ)
+  set(HIL_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
+  get_target_property(HIL_DBC_SOURCES hil_dbc SOURCES)
+  get_target_property(HIL_DBC_SOURCE_DIR hil_dbc SOURCE_DIR)
+  list(TRANSFORM HIL_DBC_SOURCES PREPEND ${HIL_DBC_SOURCE_DIR}/)
+  add_library(hil_dbc_fuzzing STATIC ${HIL_DBC_SOURCES})
+  target_include_directories(hil_dbc_fuzzing PUBLIC ${HIL_DBC_SOURCE_DIR}/include)
+  target_compile_options(hil_dbc_fuzzing PUBLIC -fsanitize=fuzzer-no-link,address,undefined
+                                                -fno-sanitize-recover=all)
+  hil_warnings(hil_dbc_fuzzing)
+  set(HIL_FUZZ_SECONDS 30 CACHE STRING "Run time of each fuzz test in ctest")
+  foreach(name parser decode)
+    add_executable(fuzz_dbc_${name} fuzz/fuzz_${name}.cpp)
+    hil_warnings(fuzz_dbc_${name})
+    target_compile_options(fuzz_dbc_${name} PRIVATE ${HIL_FUZZ_FLAGS})
+    target_link_options(fuzz_dbc_${name} PRIVATE ${HIL_FUZZ_FLAGS})
+    target_link_libraries(fuzz_dbc_${name} PRIVATE hil_dbc_fuzzing)
+    target_compile_definitions(fuzz_dbc_${name} PRIVATE ${HIL_DBC_TEST_DEFS})
+    add_dependencies(fuzz fuzz_dbc_${name})
+    set(corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${name}_corpus)
+    add_test(NAME fuzz_dbc_${name}
+      COMMAND sh -c "mkdir -p \"$2\" && exec \"$1\" -max_total_time=$4 -max_len=16384 -timeout=10 -rss_limit_mb=2048 \"$2\" \"$3\""
+              sh $<TARGET_FILE:fuzz_dbc_${name}> ${corpus}
+              ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}_seeds ${HIL_FUZZ_SECONDS})
+    set_tests_properties(fuzz_dbc_${name} PROPERTIES LABELS fuzz)
+  endforeach()
+endif()
+
+hil_benchmark(NAME bench_dbc SOURCES bench_dbc.cpp LIBS hil_dbc)

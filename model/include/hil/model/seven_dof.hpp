@@ -46,8 +46,9 @@ class SevenDofModel final : public VehicleModel {
   // acceleration over the previous sub-step (see "algebraic loop" in docs/model-7dof.md).
   Eigen::Vector2d load_transfer_acceleration() const { return load_transfer_accel_; }
   void set_state(const SevenDofState& state, const Eigen::Vector2d& load_transfer_accel);
-  // The model's right-hand side at an arbitrary state, inputs taken as given (after the
-  // drive-torque limits at that state's wheel speeds). For tests and diagnostics.
+  // The model's right-hand side at an arbitrary state, the drive torques taken as applied
+  // (no powertrain limits). In the single-rear-wheel case wheel index kRearLeft is the rear
+  // wheel r. For tests and diagnostics.
   SevenDofEvaluation evaluate(const SevenDofState& state, const VehicleInputs& inputs,
                               const Eigen::Vector2d& load_transfer_accel) const;
   int last_substep_count() const { return last_substeps_; }
@@ -76,7 +77,9 @@ class SevenDofModel final : public VehicleModel {
     double yaw_acceleration_radps2 = 0.0;
   };
 
-  WheelCommand map_inputs(const VehicleInputs& inputs, const StateVector& x) const;
+  // inputs.drive_torque_Nm are the torques after the powertrain.
+  WheelCommand map_inputs(const VehicleInputs& inputs) const;
+  PerWheel input_wheel_speeds() const;  // omega per input wheel (rl, rr share r)
   TireForces tire_forces(const StateVector& x, const WheelCommand& cmd,
                          const Eigen::Vector2d& load_accel) const;
   // +1 or -1: friction torque against positive or negative spin; 0: wheel at rest (sticks).
@@ -97,6 +100,7 @@ class SevenDofModel final : public VehicleModel {
   std::array<double, kWheelCount> longitudinal_transfer_{};  // dFz / (m a_x)
   std::array<double, kWheelCount> lateral_transfer_{};       // dFz / (m a_y)
 
+  Powertrain powertrain_;
   StateVector x_ = StateVector::Zero();
   Eigen::Vector2d load_transfer_accel_ = Eigen::Vector2d::Zero();
   double time_s_ = 0.0;
@@ -104,6 +108,15 @@ class SevenDofModel final : public VehicleModel {
   std::uint64_t rejected_steps_ = 0;
   int last_substeps_ = 0;
   VehicleOutputs outputs_;
+  double longitudinal_slope_factor_ = 1.0;  // largest Magic Formula slope / (B C D)
+  double lateral_slope_factor_ = 1.0;
+  // The tire forces of the outputs (state after the last step), reused as the next step's
+  // first RK4 stage when the steering is unchanged.
+  TireForces output_forces_;
+  PerWheel output_steer_rad_{};
+  PerWheel output_cos_steer_{};
+  PerWheel output_sin_steer_{};
+  bool output_forces_valid_ = false;
 };
 
 }  // namespace hil::model
