@@ -62,13 +62,15 @@ void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::fre
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 #if defined(__SANITIZE_ADDRESS__)
-#define HIL_INTERPOSE_MALLOC 0  // ASan owns malloc; operator new is still counted
+// ASan owns malloc and the pthread interceptors: only operator new is counted
+// there; the Release build of this test counts malloc and mutexes as well.
+#define HIL_INTERPOSE_LIBC 0
 #else
-#define HIL_INTERPOSE_MALLOC 1
+#define HIL_INTERPOSE_LIBC 1
 #endif
 
 extern "C" {
-#if HIL_INTERPOSE_MALLOC
+#if HIL_INTERPOSE_LIBC
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
 void* __libc_realloc(void*, std::size_t);
@@ -84,7 +86,6 @@ void* realloc(void* p, std::size_t size) {
   note_allocation();
   return __libc_realloc(p, size);
 }
-#endif
 // glibc keeps the implementation under this older versioned name as well.
 int hil_real_mutex_lock(pthread_mutex_t*);
 int hil_real_mutex_trylock(pthread_mutex_t*);
@@ -98,6 +99,7 @@ int pthread_mutex_trylock(pthread_mutex_t* mutex) {
   if (counting) mutex_locks.fetch_add(1, std::memory_order_relaxed);
   return hil_real_mutex_trylock(mutex);
 }
+#endif
 }
 
 namespace hil::rt::test {
@@ -201,7 +203,7 @@ TEST(RealTimePath, TheCountersSeeAllocationsAndLocks) {
   counting = false;
   delete p;
   EXPECT_GE(allocations.load(), 2);
-  EXPECT_EQ(mutex_locks.load(), 1);
+  EXPECT_EQ(mutex_locks.load(), HIL_INTERPOSE_LIBC ? 1 : 0);
   allocations = 0;
   mutex_locks = 0;
 }
