@@ -20,7 +20,8 @@ nodes:
   simulated: [GW]                    # restbus: every message of these nodes is sent too
 
 fallback:                            # what an input does while its message is in timeout
-  torque_ramp_Nm_per_s: 5000         # drive torque ramps to 0 at this rate
+  torque_ramp_Nm_per_s: 2.0e6        # drive torque ramps to 0 at this rate: 2000 Nm (full
+                                     # scale) in 1 ms, so torque is 0 within timeout + 1 period
   brake: hold                        # hold | release | apply
   brake_apply_Nm: 0                  # the brake torque for brake: apply
                                      # (steering always holds its last value)

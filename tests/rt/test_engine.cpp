@@ -119,7 +119,9 @@ TEST(Engine, WheelSpeedsAndImuEncodedInDbcUnits) {
 }
 
 TEST(Engine, EcuSilenceRampsTorqueToZeroAfterTimeoutAndRecovers) {
-  EngineRig rig;
+  SimConfig config = load_sim_config(source_dir() / "config" / "hil.yaml");
+  config.fallback.torque_ramp_Nm_per_s = 5000.0;  // a slow ramp, to see it ramp
+  EngineRig rig(std::move(config));
   set_torques(rig.ecu("ECU_TorqueCmd"), 100.0, 100.0, 100.0, 100.0);
   for (int i = 0; i < 5; ++i) {  // frames at ticks 0, 10, .., 40
     rig.ecu_send("ECU_TorqueCmd");
@@ -134,7 +136,7 @@ TEST(Engine, EcuSilenceRampsTorqueToZeroAfterTimeoutAndRecovers) {
   EXPECT_EQ(rig.snapshot().rx.inputs_timed_out & 1U, 1U);
   EXPECT_EQ(rig.snapshot().rx.timeouts, 1U);
   EXPECT_EQ(rig.snapshot().sim_state, SimState::kEcuTimeout);
-  // 5000 Nm/s ramp: 5 Nm per 1 ms tick.
+  // 5000 Nm/s: 5 Nm per 1 ms tick.
   EXPECT_NEAR(rig.model.last_inputs.drive_torque_Nm[0], 95.0, 1e-9);
   rig.ticks(19);
   EXPECT_NEAR(rig.model.last_inputs.drive_torque_Nm[0], 0.0, 1e-9);
