@@ -17,9 +17,14 @@ function(hil_gtest)
   if(NOT T_LABELS)
     set(T_LABELS unit)
   endif()
+  # Timing tests measure the machine: nothing else of ours may run beside them.
+  set(serial)
+  if("timing" IN_LIST T_LABELS)
+    set(serial RUN_SERIAL TRUE)
+  endif()
   gtest_discover_tests(${T_NAME}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "HIL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "HIL_SOURCE_DIR=${PROJECT_SOURCE_DIR}" ${serial}
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -61,16 +61,21 @@ Distribution run_cyclictest(std::uint64_t loops) {
 // The engine with the real model, plus the checks of every tick.
 class CheckedTick final : public TickHandler {
  public:
-  CheckedTick(Engine& engine, const model::VehicleModel& model, PeriodicLoop& loop)
-      : engine_(engine), model_(model), loop_(loop) {}
+  CheckedTick(Engine& engine, const model::VehicleModel& model, PeriodicLoop& loop,
+              std::uint64_t tick_limit)
+      : engine_(engine), model_(model), loop_(loop), tick_limit_(tick_limit) {}
   TickResult on_tick(const TickContext& context, const LoopStats& stats) override {
     const TickResult result = engine_.on_tick(context, stats);
     skipped_ += context.periods - 1;
-    // Model time after this tick's step against the monotonic time of the wake-up.
-    const double elapsed_s = static_cast<double>(context.wake_ns - loop_.start_ns()) * 1e-9;
-    const double lead_s = model_.outputs().time_s - elapsed_s;
-    worst_lag_s_ = std::min(worst_lag_s_, lead_s);
-    worst_lead_s_ = std::max(worst_lead_s_, lead_s);
+    // Model time after this tick's step against the monotonic time of the wake-up. The
+    // last tick of a bounded run stands for the last deadline only (the loop clamps its
+    // skip there), so a late final wake-up says nothing about the time lock.
+    if (context.tick + 1 < tick_limit_) {
+      const double elapsed_s = static_cast<double>(context.wake_ns - loop_.start_ns()) * 1e-9;
+      const double lead_s = model_.outputs().time_s - elapsed_s;
+      worst_lag_s_ = std::min(worst_lag_s_, lead_s);
+      worst_lead_s_ = std::max(worst_lead_s_, lead_s);
+    }
     if (stall_at_ != 0 && context.tick >= stall_at_ && !stalled_) {
       stalled_ = true;
       const timespec stall{0, stall_ns_};
@@ -90,6 +95,7 @@ class CheckedTick final : public TickHandler {
   Engine& engine_;
   const model::VehicleModel& model_;
   PeriodicLoop& loop_;
+  std::uint64_t tick_limit_;
   std::uint64_t skipped_ = 0;
   double worst_lag_s_ = 0.0;
   double worst_lead_s_ = 0.0;
@@ -126,7 +132,7 @@ LoopRun run_loop(std::uint64_t ticks, std::uint64_t stall_tick, long stall_ns) {
                       LoopConfig loop_config;
                       loop_config.period_ns = config.loop.period_ns;
                       PeriodicLoop loop(clock, loop_config);
-                      CheckedTick handler(engine, *model, loop);
+                      CheckedTick handler(engine, *model, loop, ticks);
                       if (stall_tick != 0) handler.stall_at(stall_tick, stall_ns);
                       std::atomic<bool> stop{false};
                       loop.run(handler, stop, ticks);
