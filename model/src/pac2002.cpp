@@ -250,14 +250,16 @@ Pac2002Details Pac2002Tire::compute(const TireInput& in, bool with_pure_moment) 
   const double s = R0 * (p.SSZ1 + p.SSZ2 * (Fy / Fz0) + (p.SSZ3 + p.SSZ4 * dfz) * gamma_z) * p.LS;
   const double Mz = -t * (Fy - SVyk) + Mzr + s * Fx;
 
-  // Below VXLOW the slip angle loses meaning: fade Fy, Mz, My (and Fy's share of Mx)
-  // smoothly to zero at standstill. Fx is not faded: kappa is the caller's, and the
-  // vehicle must be able to pull away.
+  // Below VXLOW a slip angle computed from the wheel velocities loses meaning: fade Fy
+  // (and its share of Mx) smoothly to zero at standstill, unless it comes from transient
+  // states, which stay defined there and whose side force holds a stopped vehicle. Mz
+  // (trail side) and My follow sgn(Vx), which is undefined at standstill: faded always.
+  // Fx is never faded: kappa is the caller's, and the vehicle must be able to pull away.
   double fade = 1.0;
   if (std::abs(c.Vx_mps) < p.VXLOW) {
     fade = 0.5 * (1.0 - std::cos(std::numbers::pi * std::abs(c.Vx_mps) / p.VXLOW));
   }
-  const double Fy_faded = Fy * fade;
+  const double Fy_faded = in.transient_slip ? Fy : Fy * fade;
   const double Mx =
       R0 * Fz * (p.QSX1 * p.LVMX - p.QSX2 * gamma + p.QSX3 * Fy_faded / p.FNOMIN) * p.LMX;
   const double Vx_ratio = c.Vx_mps / p.LONGVL;

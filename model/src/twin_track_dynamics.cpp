@@ -21,6 +21,7 @@ double peak_slip(const TireModel& tire, double Fz, bool longitudinal) {
   TireInput in;
   in.Fz_N = Fz;
   in.Vx_mps = 10.0;
+  in.transient_slip = true;  // as in derivative()
   double peak = 0.0;
   for (int k = 1; k <= 1000; ++k) {
     const double slip = 1e-3 * k;
@@ -150,6 +151,7 @@ void TwinTrackDynamics::derivative(const StateVector& x, const StepInputs& u,
     tire_in.alpha_rad = std::atan(tan_alpha);
     tire_in.Vx_mps = Vx;
     tire_in.road_friction = u.road_friction;
+    tire_in.transient_slip = true;  // the relaxation states: defined at standstill
     const TireForces tf = tires_[i]->evaluate(tire_in);
 
     // Tire and spring forces act at the anchor (eq. 4); the aligning moment about

@@ -13,3 +13,8 @@ target_compile_definitions(test_twin_track_config PRIVATE HIL_TEST_SOURCE_DIR="$
 hil_benchmark(NAME bench_model SOURCES bench_model.cpp LIBS hil_model yaml-cpp)
 target_include_directories(bench_model PRIVATE ${PROJECT_SOURCE_DIR}/model/src)
 target_compile_definitions(bench_model PRIVATE HIL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Twin-track on the PAC2002 file of config/tires: standstill after a sideways slide.
+hil_gtest(NAME test_twin_track_pac2002
+  SOURCES test_twin_track_pac2002_standstill.cpp test_support.cpp LIBS hil_model)
+target_compile_definitions(test_twin_track_pac2002 PRIVATE HIL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

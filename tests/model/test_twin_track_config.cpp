@@ -108,9 +108,7 @@ TEST(TwinTrackConfig, Pac2002OptionLoadsAndDrives) {
   ASSERT_NE(twin, nullptr);
   EXPECT_NE(twin->tire(kFrontLeft).name(), "simplified");
   // Launch, brake to a stop (the wheels lock on this tire) and stand still; then drive
-  // off and turn. Only the longitudinal speed is checked at standstill: the PAC2002
-  // model fades Fy to zero below VXLOW, so the few cm/s of lateral drift that its
-  // offsets build up while stopping are not arrested (docs/model.md, known limits).
+  // off and turn.
   VehicleInputs in;
   in.drive_torque_Nm = {300, 300, 300, 300};
   for (int k = 0; k < 3000; ++k) ASSERT_EQ(model->step(in, 1e-3), StepStatus::kOk);
@@ -119,6 +117,7 @@ TEST(TwinTrackConfig, Pac2002OptionLoadsAndDrives) {
   in.brake_torque_Nm = {1500, 1500, 1500, 1500};
   for (int k = 0; k < 5000; ++k) ASSERT_EQ(model->step(in, 1e-3), StepStatus::kOk);
   EXPECT_LT(std::fabs(model->outputs().velocity_body_mps.x()), 1e-3);
+  EXPECT_LT(std::fabs(model->outputs().velocity_body_mps.y()), 1e-3);
   for (const auto& w : model->outputs().wheel) EXPECT_EQ(w.omega_radps, 0.0);
   in = {};
   in.drive_torque_Nm = {300, 300, 300, 300};

@@ -183,6 +183,25 @@ TEST(Pac2002LowSpeed, LateralForceFadesBelowVxlowLongitudinalDoesNot) {
   EXPECT_EQ(stand.Fx_N, fast.Fx_N);  // the wheel can pull away from standstill
 }
 
+// Slips from transient (relaxation) states stay defined at standstill: no fade of the
+// side force (nor of its share of Mx), which would let a stopped vehicle slide. The
+// steady-state Fy does not depend on Vx, so it must equal the value at speed; Mz and My
+// (signs from the rolling direction) still fade.
+TEST(Pac2002LowSpeed, TransientSlipKeepsTheSideForceAtStandstill) {
+  const Pac2002Tire tire(rimac());
+  TireInput fast_in = at(4100.0, 0.1, 0.05, 0.0, 20.0);
+  TireInput stand_in = at(4100.0, 0.1, 0.05, 0.0, 0.0);
+  fast_in.transient_slip = stand_in.transient_slip = true;
+  const TireForces fast = tire.evaluate(fast_in);
+  const TireForces stand = tire.evaluate(stand_in);
+  EXPECT_NE(fast.Fy_N, 0.0);
+  EXPECT_EQ(stand.Fy_N, fast.Fy_N);
+  EXPECT_EQ(stand.Mx_Nm, fast.Mx_Nm);
+  EXPECT_EQ(stand.Fx_N, fast.Fx_N);
+  EXPECT_EQ(stand.Mz_Nm, 0.0);
+  EXPECT_EQ(stand.My_Nm, 0.0);
+}
+
 // Rolling backwards, the side force still opposes the sliding velocity (TireInput's
 // slip angle is measured against |Vx|), the pneumatic trail lies on the other side of
 // the contact centre, and rolling resistance opposes the reversed rotation.

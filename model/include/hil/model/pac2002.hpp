@@ -33,7 +33,7 @@ struct Pac2002Details {
   double SVy_kappa_N = 0.0;       // kappa-induced side force
   double Kx_N = 0.0;              // longitudinal slip stiffness
   double Ky_N_per_rad = 0.0;      // cornering stiffness (negative in ISO-W)
-  double low_speed_factor = 1.0;  // VXLOW fading of Fy, Mz, Mx, My
+  double low_speed_factor = 1.0;  // VXLOW fading of Mz, My; of Fy, Mx unless transient_slip
   double low_load_factor = 1.0;   // Fz / FZMIN below FZMIN, else 1
   TireForces forces;              // what evaluate() returns
 };

@@ -15,6 +15,11 @@ struct TireInput {
   double gamma_rad = 0.0;        // inclination (camber) angle
   double Vx_mps = 0.0;           // longitudinal speed of the wheel centre
   double road_friction = 1.0;    // road friction scale (1 = the tire's own mu)
+  // True when kappa and alpha come from transient (relaxation-length) states, which stay
+  // defined down to standstill: the tire must then not apply a steady-state low-speed
+  // reduction of the slip forces (PAC2002's VXLOW fade of Fy), or it would remove the
+  // grip that holds a stopped vehicle. False: slips computed from the wheel velocities.
+  bool transient_slip = false;
 };
 
 struct TireForces {
