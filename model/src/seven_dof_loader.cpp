@@ -7,6 +7,7 @@
 #include "hil/model/config_error.hpp"
 #include "hil/model/seven_dof.hpp"
 #include "model_loaders.hpp"
+#include "powertrain_loader.hpp"
 #include "yaml_section.hpp"
 
 namespace hil::model {
@@ -39,37 +40,6 @@ void read_tire(YamlSection s, SevenDofParams& p) {
     const std::string v = s.text("friction_ellipse");
     if (v != "true" && v != "false") s.fail("friction_ellipse", "expected true or false");
     p.friction_ellipse = v == "true";
-  }
-  s.reject_unknown_keys();
-}
-
-// The same keys as the twin-track file's powertrain section.
-void read_powertrain(YamlSection s, SevenDofParams& p) {
-  PowertrainParams& pt = p.powertrain;
-  pt.driven = {};
-  for (const std::string& name : s.text_list("driven_wheels")) {
-    static constexpr const char* kNames[kWheelCount] = {"fl", "fr", "rl", "rr"};
-    bool found = false;
-    for (std::size_t i = 0; i < kWheelCount; ++i) {
-      if (name == kNames[i]) pt.driven[i] = found = true;
-    }
-    if (!found) s.fail("driven_wheels", "expected names from fl, fr, rl, rr, found '" + name + "'");
-  }
-  const double torque_front = s.number("max_torque_front_Nm", Range::kNonNegative);
-  const double torque_rear = s.number("max_torque_rear_Nm", Range::kNonNegative);
-  pt.max_torque_Nm = {torque_front, torque_front, torque_rear, torque_rear};
-  pt.torque_rate_limit_Nmps = s.number("torque_rate_limit_Nmps", Range::kPositive);
-  const std::string mode = s.text("power_limit_mode");
-  const double power_front = s.number("power_limit_front_W", Range::kPositive);
-  const double power_rear = s.number("power_limit_rear_W", Range::kPositive);
-  if (mode == "per_wheel") {
-    pt.power_limit_mode = PowerLimitMode::kPerWheel;
-    pt.power_limit_W = {power_front, power_front, power_rear, power_rear};
-  } else if (mode == "per_axle") {
-    pt.power_limit_mode = PowerLimitMode::kPerAxle;
-    pt.power_limit_W = {power_front / 2, power_front / 2, power_rear / 2, power_rear / 2};
-  } else {
-    s.fail("power_limit_mode", "expected 'per_wheel' or 'per_axle', found '" + mode + "'");
   }
   s.reject_unknown_keys();
 }
@@ -121,7 +91,8 @@ SevenDofParams read_params(YamlSection top) {
     aero.reject_unknown_keys();
   }
   read_tire(top.section("tire"), p);
-  if (top.has("powertrain")) read_powertrain(top.section("powertrain"), p);
+  if (top.has("powertrain"))
+    p.powertrain = detail::read_powertrain_section(top.section("powertrain"));
   p.low_speed_mps = top.number_or("low_speed_mps", p.low_speed_mps, Range::kPositive);
   p.max_substep_s = top.number_or("max_substep_s", p.max_substep_s, Range::kPositive);
   if (p.max_substep_s > 0.002) top.fail("max_substep_s", "expected at most 0.002 s (accuracy)");

@@ -9,6 +9,7 @@
 #include "hil/model/config_error.hpp"
 #include "hil/model/twin_track.hpp"
 #include "model_loaders.hpp"
+#include "powertrain_loader.hpp"
 #include "tire_section.hpp"
 #include "yaml_section.hpp"
 
@@ -66,36 +67,6 @@ void read_wheels(YamlSection s, TwinTrackParams& p) {
   s.reject_unknown_keys();
 }
 
-void read_powertrain(YamlSection s, TwinTrackParams& p) {
-  PowertrainParams& pt = p.powertrain;
-  pt.driven = {};
-  for (const std::string& name : s.text_list("driven_wheels")) {
-    static constexpr const char* kNames[kWheelCount] = {"fl", "fr", "rl", "rr"};
-    bool found = false;
-    for (std::size_t i = 0; i < kWheelCount; ++i) {
-      if (name == kNames[i]) pt.driven[i] = found = true;
-    }
-    if (!found) s.fail("driven_wheels", "expected names from fl, fr, rl, rr, found '" + name + "'");
-  }
-  const double torque_front = s.number("max_torque_front_Nm", Range::kNonNegative);
-  const double torque_rear = s.number("max_torque_rear_Nm", Range::kNonNegative);
-  pt.max_torque_Nm = {torque_front, torque_front, torque_rear, torque_rear};
-  pt.torque_rate_limit_Nmps = s.number("torque_rate_limit_Nmps", Range::kPositive);
-  const std::string mode = s.text("power_limit_mode");
-  const double power_front = s.number("power_limit_front_W", Range::kPositive);
-  const double power_rear = s.number("power_limit_rear_W", Range::kPositive);
-  if (mode == "per_wheel") {
-    pt.power_limit_mode = PowerLimitMode::kPerWheel;
-    pt.power_limit_W = {power_front, power_front, power_rear, power_rear};
-  } else if (mode == "per_axle") {
-    pt.power_limit_mode = PowerLimitMode::kPerAxle;
-    pt.power_limit_W = {power_front / 2, power_front / 2, power_rear / 2, power_rear / 2};
-  } else {
-    s.fail("power_limit_mode", "expected 'per_wheel' or 'per_axle', found '" + mode + "'");
-  }
-  s.reject_unknown_keys();
-}
-
 void read_steering(YamlSection s, TwinTrackParams& p) {
   const double ratio = s.number("ratio", Range::kPositive);
   p.steering.max_road_wheel_angle_rad =
@@ -135,7 +106,7 @@ std::unique_ptr<VehicleModel> load_twin_track_model(const YAML::Node& root,
   read_aero(top.section("aero"), p);
   read_suspension(top.section("suspension"), p);
   read_wheels(top.section("wheels"), p);
-  read_powertrain(top.section("powertrain"), p);
+  p.powertrain = detail::read_powertrain_section(top.section("powertrain"));
   read_steering(top.section("steering"), p);
   read_tire_transient(top.section("tire_transient"), p);
   read_integration(top.section("integration"), p);
