@@ -6,6 +6,7 @@
 #include <time.h>
 
 #include <cstdio>
+#include <cstring>
 #include <future>
 #include <iostream>
 #include <sstream>
@@ -38,12 +39,16 @@ Distribution run_cyclictest(std::uint64_t loops) {
   if (pipe == nullptr) return d;
   LoopStats stats;
   char line[256];
+  // The bins come first, up to "# Total:"; after it cyclictest lists the cycle numbers of
+  // every overflow, lines that fgets may split and that must not be read as bins.
+  bool in_bins = true;
   while (std::fgets(line, sizeof(line), pipe) != nullptr) {
     unsigned bin = 0;
     unsigned long count = 0;
     unsigned max_us = 0;
     unsigned long overflows = 0;
-    if (std::sscanf(line, "%u %lu", &bin, &count) == 2 && bin < kLatencyBins) {
+    if (std::strncmp(line, "# Total:", 8) == 0) in_bins = false;
+    if (in_bins && std::sscanf(line, "%u %lu", &bin, &count) == 2 && bin < kLatencyBins) {
       stats.latency_histogram_us[bin] += static_cast<std::uint32_t>(count);
       stats.ticks += count;
     } else if (std::sscanf(line, "# Histogram Overflows: %lu", &overflows) == 1) {
