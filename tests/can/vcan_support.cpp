@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -98,7 +99,7 @@ std::string read_file(const std::string& path) {
 
 std::string temp_path(const std::string& stem) {
   static std::atomic<int> counter{0};
-  return "/tmp/hil-" + stem + "-" + std::to_string(getpid()) + "-" +
+  return std::filesystem::temp_directory_path().string() + "/hil-" + stem + "-" + std::to_string(getpid()) + "-" +
          std::to_string(counter.fetch_add(1));
 }
 

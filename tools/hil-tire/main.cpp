@@ -150,10 +150,13 @@ int plot(const Options& o, const hil::tools::LoadedTire& tire) {
   settings.gamma_deg = list_or_throw("--gamma-deg", o.gamma_deg).front();
   settings.Vx_mps = list_or_throw("--vx", o.vx).front();
   settings.road_friction = o.road_friction;
-  char csv_name[] = "/tmp/hil-tire-XXXXXX.csv";
+  // Honours TMPDIR, like mktemp(1).
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  std::string csv_template = dir + "/hil-tire-XXXXXX.csv";
+  char* csv_name = csv_template.data();
   const int fd = mkstemps(csv_name, 4);
   if (fd < 0) {
-    std::cerr << "hil-tire: cannot create a temporary file in /tmp\n";
+    std::cerr << "hil-tire: cannot create a temporary file in " << dir << "\n";
     return kExitPlot;
   }
   std::FILE* csv = fdopen(fd, "w");
