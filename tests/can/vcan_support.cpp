@@ -99,8 +99,8 @@ std::string read_file(const std::string& path) {
 
 std::string temp_path(const std::string& stem) {
   static std::atomic<int> counter{0};
-  return std::filesystem::temp_directory_path().string() + "/hil-" + stem + "-" + std::to_string(getpid()) + "-" +
-         std::to_string(counter.fetch_add(1));
+  return std::filesystem::temp_directory_path().string() + "/hil-" + stem + "-" +
+         std::to_string(getpid()) + "-" + std::to_string(counter.fetch_add(1));
 }
 
 bool eventually(const std::function<bool()>& condition, std::chrono::milliseconds limit) {
