@@ -4,6 +4,7 @@
 dbc: hil.dbc
 vehicle: vehicles/ctu_twintrack.yaml
 initial_speed_mps: 0.0
+road_friction: 1.0                   # scales the tires' friction: 0.3 wet/snow, 0.1 ice
 
 loop:
   period_us: 1000                    # 100 us works too

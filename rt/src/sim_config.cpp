@@ -284,8 +284,8 @@ void parse_fallback(const Reader& r, const YAML::Node& node, FallbackConfig& fal
 SimConfig parse_root(const Reader& r, const YAML::Node& root) {
   if (!root.IsMap()) r.fail(root, "expected a mapping at the top level");
   r.allow_keys(root,
-               {"dbc", "vehicle", "initial_speed_mps", "loop", "can", "nodes", "fallback", "inputs",
-                "outputs"},
+               {"dbc", "vehicle", "initial_speed_mps", "road_friction", "loop", "can", "nodes",
+                "fallback", "inputs", "outputs"},
                "the top level");
   SimConfig config;
   config.file = r.file();
@@ -296,6 +296,12 @@ SimConfig parse_root(const Reader& r, const YAML::Node& root) {
   config.vehicle_file = base / r.string(root["vehicle"], "vehicle");
   if (root["initial_speed_mps"]) {
     config.initial_speed_mps = r.number(root["initial_speed_mps"], "initial_speed_mps");
+  }
+  if (root["road_friction"]) {
+    config.road_friction = r.number(root["road_friction"], "road_friction");
+    if (!(config.road_friction >= 0.0)) {
+      r.fail(root["road_friction"], "key 'road_friction': expected >= 0 (1: the tire data as is)");
+    }
   }
   if (root["loop"]) parse_loop(r, root["loop"], config.loop);
   if (const YAML::Node can = root["can"]) {

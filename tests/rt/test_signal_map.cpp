@@ -112,7 +112,15 @@ TEST(SignalMap, YamlMistakesNameTheirLines) {
   expect_error(std::string(kBase) + "loop: {period_us: ten}\n", 12, "key 'period_us'");
   expect_error(std::string(kBase) + "fallback: {brake: stop}\n", 12,
                "expected hold, release or apply");
+  expect_error(std::string(kBase) + "road_friction: -0.1\n", 12, "key 'road_friction'");
+  expect_error(std::string(kBase) + "road_friction: .nan\n", 12, "key 'road_friction'");
   expect_error("dbc: [\n", 2, "");  // YAML syntax error: the parser's position
+}
+
+TEST(SignalMap, RoadFrictionDefaultsToTheTireDataAsIs) {
+  EXPECT_EQ(parse_sim_config(kBase, kFile).road_friction, 1.0);
+  EXPECT_EQ(parse_sim_config(std::string(kBase) + "road_friction: 0.3\n", kFile).road_friction,
+            0.3);
 }
 
 TEST(SignalMap, InputSentByTheSimulatorIsRejected) {

@@ -75,6 +75,7 @@ struct Options {
   bool no_lcm = false;
   int priority = -1;
   int cpu = -2;
+  double road_friction = -1.0;  // < 0: not given
   bool check_only = false;
 };
 
@@ -135,6 +136,7 @@ int run(const Options& options) {
     if (options.period_us > 0) config.loop.period_ns = options.period_us * 1000;
     if (options.priority >= 0) config.loop.priority = options.priority;
     if (options.cpu >= -1) config.loop.cpu = options.cpu;
+    if (options.road_friction >= 0.0) config.road_friction = options.road_friction;
     database = hil::dbc::parse_file(config.dbc_file);
     hil::rt::validate_sim_config(config, database);
     model = hil::model::load_vehicle_model(config.vehicle_file);
@@ -151,6 +153,7 @@ int run(const Options& options) {
   hil::model::InitialCondition initial;
   initial.speed_mps = config.initial_speed_mps;
   model->reset(initial);
+  model->set_road_friction(config.road_friction);
 
   std::unique_ptr<hil::can::SocketCanBus> bus;
   try {
@@ -281,6 +284,9 @@ int main(int argc, char** argv) {
   app.add_option("--cpu", options.cpu,
                  "Pin the loop thread to this CPU, -1 for none (overrides loop.cpu)")
       ->check(CLI::Range(-1, 1023));
+  app.add_option("--road-friction", options.road_friction,
+                 "Road friction scale, 1 for the tire data as is (overrides road_friction)")
+      ->check(CLI::Range(0.0, 10.0));
   app.add_option(
       "--lcm-url", options.lcm_url,
       "LCM URL for HIL_STATE/HIL_STATS/HIL_COMMAND (default: udpm://239.255.76.67:7667?ttl=0)");

@@ -130,6 +130,7 @@ struct SimConfig {
   std::filesystem::path dbc_file;      // resolved against the YAML's folder
   std::filesystem::path vehicle_file;  // resolved against the YAML's folder
   double initial_speed_mps = 0.0;
+  double road_friction = 1.0;  // scales every tire's friction (0.3: wet or snow, 0.1: ice)
   LoopSettings loop;
   std::string interface = "vcan0";
   std::string simulator_node = "SIM";
