@@ -13,7 +13,7 @@ hil_gtest(NAME test_ecu_e2e_settings SOURCES test_e2e_settings.cpp LIBS hil_ecu_
 # Integration tests with hil-sim on real vcan (inside tests/vm/run-in-vm where the
 # kernel has none); each creates its own vcan interface.
 if(TARGET hil-sim AND TARGET hil-ecu AND TARGET hil-latency)
-  foreach(test speed_hold faults latency)
+  foreach(test speed_hold faults latency traction)
     add_test(NAME ecu_vcan_${test}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vcan/${test}.sh $<TARGET_FILE:hil-sim>
                      $<TARGET_FILE:hil-ecu> $<TARGET_FILE:hil-latency>

@@ -91,10 +91,13 @@ TEST(TractionController, SlipByHandAndNoReductionBelowTarget) {
 }
 
 TEST(TractionController, ReducesOnlyTheSpinningWheelAndNeverBelowZero) {
-  TractionController tc(
-      {.layout = DriveLayout::kRear, .slip_target = 0.1, .kp_Nm = 1000.0, .ki_Nm_per_s = 0.0});
+  TractionController tc({.layout = DriveLayout::kRear,
+                         .slip_target = 0.1,
+                         .kp_Nm_per_mps = 100.0,
+                         .ki_Nm_per_m = 0.0});
   const PerWheelTorque request{0.0, 0.0, 500.0, 500.0};
-  // RL slip 0.3: reduction kp * (0.3 - 0.1) = 200 -> 300 Nm. RR slip 2.0: clamped to 0 Nm.
+  // v_ref 10 m/s, target wheel speed 11 m/s. RL at 13 m/s: reduction 100 * 2 = 200 -> 300 Nm.
+  // RR at 30 m/s: 1900 Nm asked, clamped to the request -> 0 Nm.
   const auto out = tc.update(request, {10.0, 10.0, 13.0, 30.0}, 0.001);
   EXPECT_NEAR(out[kRL], 300.0, 1e-9);
   EXPECT_DOUBLE_EQ(out[kRR], 0.0);
@@ -131,19 +134,30 @@ struct QuarterCarOnIce {
   }
 };
 
-TEST(TractionController, LimitsSlipOfAFullTorqueLaunchOnIce) {
+// The loop as it runs over CAN: hil-sim sends wheel speeds every 10 ms, the ECU
+// sees them 2 ms later and holds them, and its torque frame goes out every 10 ms,
+// applied by the model until the next one. Gains tuned on slip itself cycled here
+// between zero and full torque (1 ms feedback hid it).
+TEST(TractionController, LimitsSlipOfAFullTorqueLaunchOnIceThroughTheBusCycles) {
   const auto launch = [](bool with_tc) {
     QuarterCarOnIce car;
     TractionController tc({.layout = DriveLayout::kRear, .slip_target = 0.1});
-    double max_slip_late = 0.0;
+    double max_slip_late = 0.0, applied_torque = 0.0;
+    double seen_v = 0.0, seen_wheel = 0.0, sampled_v = 0.0, sampled_wheel = 0.0;
     const double dt = 0.001;
     for (int step = 0; step < 3000; ++step) {
-      PerWheelTorque torque{0.0, 0.0, 1500.0, 0.0};
-      if (with_tc) {
-        const double wheel = car.omega * QuarterCarOnIce::kRadius;
-        torque = tc.update(torque, {car.v, car.v, wheel, car.v}, dt);
+      if (step % 10 == 0) {  // SIM_WheelSpeeds encoded
+        sampled_v = car.v;
+        sampled_wheel = car.omega * QuarterCarOnIce::kRadius;
       }
-      car.step(torque[kRL], dt);
+      if (step % 10 == 2) {  // ... and received by the ECU
+        seen_v = sampled_v;
+        seen_wheel = sampled_wheel;
+      }
+      PerWheelTorque torque{0.0, 0.0, 1500.0, 0.0};
+      if (with_tc) torque = tc.update(torque, {seen_v, seen_v, seen_wheel, seen_v}, dt);
+      if (step % 10 == 5) applied_torque = torque[kRL];  // ECU_TorqueCmd sent and applied
+      car.step(applied_torque, dt);
       if (step > 1000) max_slip_late = std::max(max_slip_late, car.slip());
     }
     return std::pair{max_slip_late, car.v};

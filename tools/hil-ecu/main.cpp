@@ -111,7 +111,9 @@ int main(int argc, char** argv) {
       "          the wheel-speed and IMU frames), then the ECU coasts\n"
       "  Any mode can run through the traction controller (--traction): per driven wheel,\n"
       "  slip = (v_wheel - v_ref) / max(v_ref, 1 m/s) against the non-driven wheels'\n"
-      "  speed, and a PI on slip above --slip-target removes torque.\n"
+      "  speed, and a PI on the wheel's speed above --slip-target removes torque (tuned\n"
+      "  for the 10 ms wheel-speed and torque frames; a launch on a 0.3 road settles\n"
+      "  near the target, see tests/ecu/vcan/traction.sh).\n"
       "  With --drive all there is no free-rolling wheel: the slowest wheel is the reference.\n"
       "  Wheel speeds older than 100 ms (or none yet): the ECU commands zero torque.\n"};
   app.footer(

@@ -7,11 +7,12 @@
 namespace hil::ecu {
 
 TractionController::TractionController(const TractionControllerConfig& config) : config_(config) {
-  const bool finite = std::isfinite(config.slip_target) && std::isfinite(config.kp_Nm) &&
-                      std::isfinite(config.ki_Nm_per_s) &&
+  const bool finite = std::isfinite(config.slip_target) && std::isfinite(config.kp_Nm_per_mps) &&
+                      std::isfinite(config.ki_Nm_per_m) &&
                       std::isfinite(config.min_reference_speed_mps);
-  if (!finite || config.slip_target <= 0.0 || config.slip_target >= 1.0 || config.kp_Nm < 0.0 ||
-      config.ki_Nm_per_s < 0.0 || config.min_reference_speed_mps <= 0.0) {
+  if (!finite || config.slip_target <= 0.0 || config.slip_target >= 1.0 ||
+      config.kp_Nm_per_mps < 0.0 || config.ki_Nm_per_m < 0.0 ||
+      config.min_reference_speed_mps <= 0.0) {
     throw std::invalid_argument(
         "traction controller: slip_target must be in (0, 1), kp and ki >= 0, "
         "min_reference_speed_mps > 0 (all finite)");
@@ -44,10 +45,11 @@ PerWheelTorque TractionController::update(const PerWheelTorque& requested_Nm,
       integral_Nm_[w] = 0.0;  // braking or no drive: nothing to limit
       continue;
     }
-    const double error = slip_[w] - config_.slip_target;
+    const double error_mps = (slip_[w] - config_.slip_target) * denominator;
     integral_Nm_[w] =
-        std::clamp(integral_Nm_[w] + config_.ki_Nm_per_s * error * dt_s, 0.0, request);
-    const double reduction = std::clamp(config_.kp_Nm * error + integral_Nm_[w], 0.0, request);
+        std::clamp(integral_Nm_[w] + config_.ki_Nm_per_m * error_mps * dt_s, 0.0, request);
+    const double reduction =
+        std::clamp(config_.kp_Nm_per_mps * error_mps + integral_Nm_[w], 0.0, request);
     limited[w] = request - reduction;
     active_ = active_ || reduction > 0.0;
   }

@@ -2,8 +2,12 @@
 // Traction control of the emulated ECU: limits the longitudinal slip of each
 // driven wheel by reducing its torque. The reference (vehicle) speed comes from
 // the non-driven wheels; slip = (v_wheel - v_ref) / max(v_ref, v_min). Per
-// driven wheel a PI on (slip - target) computes a torque reduction in
-// [0, requested torque], so the controller can only take torque away.
+// driven wheel a PI computes a torque reduction in [0, requested torque], so the
+// controller can only take torque away. Its error is the wheel's speed above the
+// target slip, (slip - target) * max(v_ref, v_min) in m/s, not the slip itself:
+// torque acts on wheel speed with a gain r^2 / J that does not depend on the
+// vehicle speed, so one set of gains is stable from a standing start to speed
+// (gains on slip are 1/v times stronger at low speed and cycle there).
 #include <array>
 #include <cstddef>
 
@@ -13,9 +17,12 @@ namespace hil::ecu {
 
 struct TractionControllerConfig {
   DriveLayout layout = DriveLayout::kRear;
-  double slip_target = 0.10;             // slip above which torque is reduced
-  double kp_Nm = 4000.0;                 // torque reduction per unit slip above target
-  double ki_Nm_per_s = 20000.0;          // per unit slip-second
+  double slip_target = 0.10;  // slip above which torque is reduced
+  // Tuned for the wheel-speed frames' 10 ms cycle (plus up to one cycle of delay) and
+  // a road wheel of r^2 / J ~ 0.1 m^2/(kg m^2): crossover ~30 rad/s, integral zero at
+  // ~7 rad/s, well inside the pi / (2 * 20 ms) ~ 80 rad/s the delay allows.
+  double kp_Nm_per_mps = 300.0;          // torque reduction per m/s of wheel speed above target
+  double ki_Nm_per_m = 2000.0;           // per m/s-second above target
   double min_reference_speed_mps = 1.0;  // below this, slip is referred to this speed
 };
 

@@ -18,10 +18,14 @@ cleanup() {
   ip link delete "$iface" 2>/dev/null || true
 }
 trap cleanup EXIT
-start_sim() {  # start_sim SECONDS: hil-sim on our interface, its output in $out/hil-sim.log
+start_sim() {  # start_sim SECONDS [hil-sim options]: hil-sim on our interface, output in $out/hil-sim.log
   # --priority 0: on shared (virtual) machines a SCHED_FIFO 80 loop that cannot keep up
-  # starves everything else, this test included; --no-lcm: nothing here reads LCM.
-  "$hil_sim" --config config/hil.yaml --interface "$iface" --duration "$1" --priority 0 --no-lcm \
+  # starves everything else, this test included. Without other options --no-lcm: the
+  # test reads nothing from LCM.
+  local seconds=$1
+  shift
+  [ $# -gt 0 ] || set -- --no-lcm
+  "$hil_sim" --config config/hil.yaml --interface "$iface" --duration "$seconds" --priority 0 "$@" \
     >"$out/hil-sim.log" 2>&1 &
   sim_pid=$!
   started+=("$sim_pid")

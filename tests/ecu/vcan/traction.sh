@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# hil-ecu's traction controller closes its loop through hil-sim: a full-torque launch
+# (2 x 800 Nm on the rear wheels, three times what the road can take) on a road of
+# friction 0.3. The driven wheels' slip is the model's own (HIL_STATE over LCM), not
+# the controller's estimate. Without traction control the wheels spin up; with it the
+# slip stays near the 0.1 target and the car accelerates harder (peak friction beats
+# sliding friction).
+source "$(dirname "$0")/common.sh"
+# A private LCM group port per test run, on loopback; a bare guest needs the route.
+lcm_url="udpm://239.255.76.67:$((20000 + $$ % 20000))?ttl=0"
+ip link set lo up 2>/dev/null || true
+ip route show 224.0.0.0/4 2>/dev/null | grep -q . || ip route add 224.0.0.0/4 dev lo 2>/dev/null || true
+command -v lcm-logger >/dev/null || { echo "SKIPPED: lcm-logger not installed"; exit 77; }
+hil_log=$(dirname "$hil_ecu")/../hil-log/hil-log
+
+launch() {  # launch NAME [hil-ecu options]
+  local name=$1
+  shift
+  lcm-logger --quiet --lcm-url="$lcm_url" "$out/$name.lcm" >"$out/$name.logger.log" 2>&1 &
+  local logger=$!
+  started+=("$logger")
+  start_sim 12 --road-friction 0.3 --lcm-url "$lcm_url"
+  "$hil_ecu" --config config/hil.yaml --interface "$iface" --mode launch --launch-torque-nm 800 \
+    --duration 6 "$@" --summary-json "$out/$name.json" >"$out/$name.ecu.log"
+  stop_sim >"$out/$name.sim.log"
+  kill -INT "$logger"
+  wait "$logger" || true
+  "$hil_log" csv "$out/$name.lcm" --output "$out/$name.csv" --fields \
+    sim_time_s,speed_over_ground_mps,wheel_slip_ratio_rl,wheel_slip_ratio_rr,commanded_drive_torque_Nm_rl
+}
+launch plain
+launch traction --traction --slip-target 0.1
+
+python3 - "$out/plain.csv" "$out/traction.csv" <<'PY'
+import csv, statistics, sys
+def run(path):
+    rows = list(csv.DictReader(open(path)))
+    # HIL_STATE is the latest state when the monitor thread gets to it: on a loaded
+    # machine not every tick, so the judgement asks for enough samples, not all.
+    # Judged while the launch torque is applied and the car rolls (>= 3 m/s, where
+    # slip ratio is well defined).
+    driving = [i for i, r in enumerate(rows) if float(r["commanded_drive_torque_Nm_rl"]) > 0.0]
+    assert driving, f"{path}: no drive torque ever reached the model"
+    judged = [r for r in rows[: driving[-1] + 1] if float(r["speed_over_ground_mps"]) >= 3.0]
+    print(f"{path}: {len(rows)} states recorded, {len(judged)} judged")
+    assert len(judged) >= 100, f"{path}: too few states at >= 3 m/s under torque to judge"
+    slip = [max(float(r["wheel_slip_ratio_rl"]), float(r["wheel_slip_ratio_rr"])) for r in judged]
+    t = [float(r["sim_time_s"]) for r in judged]
+    v = [float(r["speed_over_ground_mps"]) for r in judged]
+    # Least-squares slope of speed over model time: the mean acceleration, independent
+    # of how long each run lasted on a loaded machine.
+    tm, vm = statistics.fmean(t), statistics.fmean(v)
+    accel = sum((a - tm) * (b - vm) for a, b in zip(t, v)) / sum((a - tm) ** 2 for a in t)
+    return statistics.median(slip), max(slip), accel
+plain, tc = run(sys.argv[1]), run(sys.argv[2])
+for name, r in (("without", plain), ("with", tc)):
+    print(f"{name} traction control: slip median {r[0]:.3f}, max {r[1]:.3f}, "
+          f"acceleration {r[2]:.2f} m/s^2")
+assert plain[0] > 0.3, "the launch without traction control did not spin the wheels: the test cannot tell"
+assert tc[0] <= 0.15, "traction control did not hold the slip near its 0.1 target"
+assert tc[1] <= 0.3, "traction control let the slip run away"
+# Peak friction (near slip 0.1) beats sliding friction: the controlled launch is faster.
+assert tc[2] >= plain[2], "traction control cost acceleration"
+print("OK: traction control holds the driven wheels' slip near its target on a slippery road")
+PY
