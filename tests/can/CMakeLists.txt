@@ -20,4 +20,4 @@ add_test(NAME bench_can COMMAND bench_can --benchmark_min_time=0.01)
 set_tests_properties(bench_can PROPERTIES LABELS vcan SKIP_RETURN_CODE 77
                      ENVIRONMENT HIL_BENCH_CAN_FRAMES=20000)
 hil_gtest(NAME test_vcan_no_alloc SOURCES test_vcan_no_alloc.cpp LIBS hil_can hil_vcan_support
-          LABELS vcan)
+          hil_test_counting LABELS vcan)

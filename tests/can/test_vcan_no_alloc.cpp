@@ -4,50 +4,29 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <cstdlib>
 #include <memory>
-#include <new>
 
+#include "counting_scope.hpp"
 #include "hil/can/socketcan_bus.hpp"
 #include "vcan_support.hpp"
-
-namespace {
-thread_local bool counting = false;
-thread_local std::size_t allocations = 0;
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (counting) ++allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace hil::can {
 namespace {
 
+std::size_t allocations = 0;  // by bus calls, summed over the test
+
 // Runs one bus call with allocation counting on.
 template <typename Call>
 auto counted(Call&& call) {
-  counting = true;
+  hil::test::CountingScope counting;
   auto result = call();
-  counting = false;
+  allocations += static_cast<std::size_t>(counting.allocations());
   return result;
 }
 
 TEST(VcanNoAlloc, ReceiveSendPollOutageAndReopenAllocateNothing) {
   std::unique_ptr<testing::VcanInterface> vcan = testing::VcanInterface::create();
   if (!vcan) GTEST_SKIP() << testing::kNoVcan;
-  // The counter itself works: one allocation seen (kept out of reach of new/delete elision).
-  static void* volatile sink = nullptr;
-  counted([] {
-    sink = ::operator new(16);
-    return 0;
-  });
-  ::operator delete(sink);
-  ASSERT_EQ(allocations, 1u);
-  allocations = 0;
   SocketCanOptions options;
   options.interface = vcan->name();
   options.fd = true;

@@ -10,8 +10,8 @@ hil_gtest(NAME test_dbc
   LIBS hil_dbc)
 target_compile_definitions(test_dbc PRIVATE ${HIL_DBC_TEST_DEFS})
 
-# Its own executable: it replaces the global operator new.
-hil_gtest(NAME test_dbc_no_allocation SOURCES test_no_allocation.cpp LIBS hil_dbc)
+# Its own executable: hil_test_counting replaces the global operator new.
+hil_gtest(NAME test_dbc_no_allocation SOURCES test_no_allocation.cpp LIBS hil_dbc hil_test_counting)
 target_compile_definitions(test_dbc_no_allocation PRIVATE ${HIL_DBC_TEST_DEFS})
 
 # The hil-dbc tool on known input; expected output checked by hand against the

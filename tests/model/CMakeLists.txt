@@ -2,8 +2,8 @@
 hil_gtest(NAME test_twin_track
   SOURCES test_support.cpp test_simplified_pacejka.cpp test_powertrain.cpp
           test_twin_track_physics.cpp test_twin_track_low_speed.cpp
-          test_twin_track_robustness.cpp allocation_counter.cpp
-  LIBS hil_model)
+          test_twin_track_robustness.cpp
+  LIBS hil_model hil_test_counting)
 
 # The vehicle YAML loader (needs the PAC2002 reader of the tire work for `type: pac2002`).
 hil_gtest(NAME test_twin_track_config SOURCES test_twin_track_config.cpp LIBS hil_model yaml-cpp)

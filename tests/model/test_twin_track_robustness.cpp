@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <limits>
 
-#include "allocation_counter.hpp"
+#include "counting_scope.hpp"
 #include "test_support.hpp"
 
 namespace hil::model {
@@ -17,7 +17,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 TEST(TwinTrackRobustness, NoHeapAllocationInStep) {
   auto model = test::make_original_model();
   VehicleInputs in;
-  const long before = test::allocation_count();
+  hil::test::CountingScope counting;
   for (int k = 0; k < 10000; ++k) {
     const double t = k * 1e-3;
     in.steer_angle_rad = {0.05 * std::sin(t), 0.05 * std::sin(t), 0, 0};
@@ -28,7 +28,8 @@ TEST(TwinTrackRobustness, NoHeapAllocationInStep) {
     model->step(in, dt);
     if (k % 2500 == 0) model->step(VehicleInputs{{kNaN, 0, 0, 0}, {}, {}}, 1e-3);
   }
-  EXPECT_EQ(test::allocation_count() - before, 0);
+  EXPECT_EQ(counting.allocations(), 0);
+  EXPECT_EQ(counting.mutex_locks(), 0);
   EXPECT_GT(model->outputs().time_s, 9.0);
 }
 

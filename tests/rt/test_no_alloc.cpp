@@ -1,106 +1,15 @@
 // 10 000 ticks of the loop and the engine with the real twin-track model and ECU
-// traffic: no heap allocation and no mutex, counted by replacing operator new
-// and interposing malloc and pthread_mutex_lock in this test binary.
+// traffic: no heap allocation and no mutex, counted by tests/support's CountingScope.
 #include <gtest/gtest.h>
-#include <pthread.h>
-
-// The replacement operators below pair new with free() on purpose; GCC's check
-// cannot see that every new here is malloc-based.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 
 #include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
+#include "counting_scope.hpp"
 #include "engine_rig.hpp"
 #include "fixed_queue_bus.hpp"
 #include "hil/model/vehicle_factory.hpp"
 #include "hil/rt/periodic_loop.hpp"
-
-namespace {
-
-thread_local bool counting = false;
-std::atomic<long> allocations{0};
-std::atomic<long> mutex_locks{0};
-
-void note_allocation() {
-  if (counting) allocations.fetch_add(1, std::memory_order_relaxed);
-}
-
-}  // namespace
-
-// operator new in all its forms.
-void* operator new(std::size_t size) {
-  note_allocation();
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  note_allocation();
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept {
-  return operator new(size, tag);
-}
-void* operator new(std::size_t size, std::align_val_t align) {
-  note_allocation();
-  void* p = nullptr;
-  if (posix_memalign(&p, static_cast<std::size_t>(align), size == 0 ? 1 : size) != 0)
-    throw std::bad_alloc();
-  return p;
-}
-void* operator new[](std::size_t size, std::align_val_t align) { return operator new(size, align); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-
-#if defined(__SANITIZE_ADDRESS__)
-// ASan owns malloc and the pthread interceptors: only operator new is counted
-// there; the Release build of this test counts malloc and mutexes as well.
-#define HIL_INTERPOSE_LIBC 0
-#else
-#define HIL_INTERPOSE_LIBC 1
-#endif
-
-extern "C" {
-#if HIL_INTERPOSE_LIBC
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* malloc(std::size_t size) {
-  note_allocation();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) {
-  note_allocation();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) {
-  note_allocation();
-  return __libc_realloc(p, size);
-}
-// glibc keeps the implementation under this older versioned name as well.
-int hil_real_mutex_lock(pthread_mutex_t*);
-int hil_real_mutex_trylock(pthread_mutex_t*);
-__asm__(".symver hil_real_mutex_lock,__pthread_mutex_lock@GLIBC_2.2.5");
-__asm__(".symver hil_real_mutex_trylock,__pthread_mutex_trylock@GLIBC_2.2.5");
-int pthread_mutex_lock(pthread_mutex_t* mutex) {
-  if (counting) mutex_locks.fetch_add(1, std::memory_order_relaxed);
-  return hil_real_mutex_lock(mutex);
-}
-int pthread_mutex_trylock(pthread_mutex_t* mutex) {
-  if (counting) mutex_locks.fetch_add(1, std::memory_order_relaxed);
-  return hil_real_mutex_trylock(mutex);
-}
-#endif
-}
 
 namespace hil::rt::test {
 namespace {
@@ -175,12 +84,10 @@ TEST(RealTimePath, TenThousandTicksAllocateNothingAndLockNothing) {
   PeriodicLoop loop(clock, loop_config);
   std::atomic<bool> stop{false};
 
-  counting = true;
+  hil::test::CountingScope counting;
   loop.run(script, stop, kTicks);
-  counting = false;
-
-  EXPECT_EQ(allocations.load(), 0);
-  EXPECT_EQ(mutex_locks.load(), 0);
+  EXPECT_EQ(counting.allocations(), 0);
+  EXPECT_EQ(counting.mutex_locks(), 0);
   // The run did what it should have, so the zero counts mean something.
   const Snapshot& s = engine.snapshot();
   EXPECT_EQ(s.loop.ticks, kTicks);
@@ -190,22 +97,6 @@ TEST(RealTimePath, TenThousandTicksAllocateNothingAndLockNothing) {
   EXPECT_GT(s.rx.frames_out, kTicks);
   EXPECT_GT(s.outputs.speed_over_ground_mps, 10.0);  // 300 Nm drive accelerated the car
   EXPECT_EQ(s.commands_applied, 1U);
-}
-
-TEST(RealTimePath, TheCountersSeeAllocationsAndLocks) {
-  // The instruments themselves: an allocation and a mutex must register.
-  counting = true;
-  auto* p = new int(3);
-  std::vector<int> v(10);
-  pthread_mutex_t m = PTHREAD_MUTEX_INITIALIZER;
-  pthread_mutex_lock(&m);
-  pthread_mutex_unlock(&m);
-  counting = false;
-  delete p;
-  EXPECT_GE(allocations.load(), 2);
-  EXPECT_EQ(mutex_locks.load(), HIL_INTERPOSE_LIBC ? 1 : 0);
-  allocations = 0;
-  mutex_locks = 0;
 }
 
 }  // namespace

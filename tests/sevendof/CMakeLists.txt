@@ -6,8 +6,8 @@ hil_gtest(NAME test_seven_dof
 target_include_directories(test_seven_dof PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Counts operator new over the whole binary, so it stands alone.
-hil_gtest(NAME test_seven_dof_alloc SOURCES test_seven_dof_alloc.cpp allocation_counter.cpp
-  LIBS hil_model)
+hil_gtest(NAME test_seven_dof_alloc SOURCES test_seven_dof_alloc.cpp
+  LIBS hil_model hil_test_counting)
 target_include_directories(test_seven_dof_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 hil_gtest(NAME test_manoeuvre SOURCES test_manoeuvre.cpp LIBS hil_model)

@@ -1,10 +1,10 @@
-// No heap allocation per step: operator new counted over 10 000 steps of the model and of a
+// No heap allocation and no lock per step: counted over 10 000 steps of the model and of a
 // manoeuvre's evaluation.
 #include <gtest/gtest.h>
 
 #include <limits>
 
-#include "allocation_counter.hpp"
+#include "counting_scope.hpp"
 #include "hil/model/manoeuvre.hpp"
 #include "seven_dof_test_vehicle.hpp"
 
@@ -25,7 +25,7 @@ TEST(SevenDofAllocation, StepAndManoeuvreAllocateNothing) {
   spec.tables.brake_torque_Nm[kFrontLeft] = TimeTable({{0.0, 0.0}, {5.0, 0.0}, {6.0, 200.0}});
   Manoeuvre manoeuvre(spec);
   model.reset(InitialCondition{15.0, 0.0});
-  const long before = test::allocation_count();
+  hil::test::CountingScope counting;
   for (int k = 0; k < 10000; ++k) {
     const VehicleOutputs& o = model.outputs();
     const VehicleInputs in =
@@ -38,7 +38,8 @@ TEST(SevenDofAllocation, StepAndManoeuvreAllocateNothing) {
   model.step(bad, 1e-3);
   model.reset(InitialCondition{0.0, 0.0});
   for (int k = 0; k < 100; ++k) model.step(VehicleInputs{}, 1e-3);
-  EXPECT_EQ(test::allocation_count() - before, 0);
+  EXPECT_EQ(counting.allocations(), 0);
+  EXPECT_EQ(counting.mutex_locks(), 0);
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "allocation_counter.hpp"
+#include "counting_scope.hpp"
 #include "tire_test_support.hpp"
 
 namespace hil::model::test {
@@ -275,13 +275,14 @@ TEST(Pac2002BadInput, OverflowFromAbsurdCoefficientsGivesZeroForcesNotInfinity) 
 TEST(Pac2002Realtime, EvaluateDoesNotAllocate) {
   const Pac2002Tire tire(rimac());
   double sum = 0.0;
-  start_counting_allocations();
+  hil::test::CountingScope counting;
   for (int i = 0; i < 10000; ++i) {
     const TireForces f =
         tire.evaluate(at(3000.0 + i * 0.3, -0.2 + i * 4e-5, 0.1 - i * 2e-5, 0.01, 0.2 + i * 1e-3));
     sum += f.Fx_N + f.Fy_N + f.Mz_Nm;
   }
-  EXPECT_EQ(stop_counting_allocations(), 0);
+  EXPECT_EQ(counting.allocations(), 0);
+  EXPECT_EQ(counting.mutex_locks(), 0);
   EXPECT_TRUE(std::isfinite(sum));
 }
 
