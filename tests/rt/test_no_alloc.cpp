@@ -1,8 +1,12 @@
 // 10 000 ticks of the loop and the engine with the real twin-track model and ECU
-// traffic: no heap allocation and no mutex, counted by tests/support's CountingScope.
+// traffic: no heap allocation and no mutex, counted by tests/support's CountingScope,
+// and no log line: nothing written to stdout or stderr while the loop runs.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <atomic>
+#include <cstdio>
 #include <vector>
 
 #include "counting_scope.hpp"
@@ -13,6 +17,42 @@
 
 namespace hil::rt::test {
 namespace {
+
+// Points stdout and stderr at a temporary file while it lives; bytes() is what was
+// written to either (stdio flushed first).
+class StdoutStderrCapture {
+ public:
+  StdoutStderrCapture() : file_(std::tmpfile()) {
+    std::fflush(nullptr);
+    saved_out_ = dup(STDOUT_FILENO);
+    saved_err_ = dup(STDERR_FILENO);
+    dup2(fileno(file_), STDOUT_FILENO);
+    dup2(fileno(file_), STDERR_FILENO);
+  }
+  ~StdoutStderrCapture() {
+    restore();
+    std::fclose(file_);
+  }
+  long bytes() {
+    restore();
+    struct stat info {};
+    fstat(fileno(file_), &info);
+    return static_cast<long>(info.st_size);
+  }
+
+ private:
+  void restore() {
+    if (saved_out_ < 0) return;
+    std::fflush(nullptr);
+    dup2(saved_out_, STDOUT_FILENO);
+    dup2(saved_err_, STDERR_FILENO);
+    close(saved_out_);
+    close(saved_err_);
+    saved_out_ = saved_err_ = -1;
+  }
+  std::FILE* file_;
+  int saved_out_ = -1, saved_err_ = -1;
+};
 
 // Before each engine tick, the ECU's pre-encoded frames arrive every 10 ticks;
 // commands come in now and then.
@@ -50,7 +90,7 @@ class EcuScript final : public TickHandler {
   std::array<can::Frame, 64> drain_{};
 };
 
-TEST(RealTimePath, TenThousandTicksAllocateNothingAndLockNothing) {
+TEST(RealTimePath, TenThousandTicksAllocateNothingLockNothingLogNothing) {
   constexpr std::uint64_t kTicks = 10'000;
   SimConfig config = load_sim_config(source_dir() / "config" / "hil.yaml");
   const dbc::Database database = dbc::parse_file(config.dbc_file);
@@ -84,10 +124,17 @@ TEST(RealTimePath, TenThousandTicksAllocateNothingAndLockNothing) {
   PeriodicLoop loop(clock, loop_config);
   std::atomic<bool> stop{false};
 
-  hil::test::CountingScope counting;
-  loop.run(script, stop, kTicks);
-  EXPECT_EQ(counting.allocations(), 0);
-  EXPECT_EQ(counting.mutex_locks(), 0);
+  StdoutStderrCapture output;
+  long allocations = 0, mutex_locks = 0;
+  {
+    hil::test::CountingScope counting;
+    loop.run(script, stop, kTicks);
+    allocations = counting.allocations();
+    mutex_locks = counting.mutex_locks();
+  }
+  EXPECT_EQ(output.bytes(), 0) << "the loop logged";
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(mutex_locks, 0);
   // The run did what it should have, so the zero counts mean something.
   const Snapshot& s = engine.snapshot();
   EXPECT_EQ(s.loop.ticks, kTicks);
@@ -97,6 +144,12 @@ TEST(RealTimePath, TenThousandTicksAllocateNothingAndLockNothing) {
   EXPECT_GT(s.rx.frames_out, kTicks);
   EXPECT_GT(s.outputs.speed_over_ground_mps, 10.0);  // 300 Nm drive accelerated the car
   EXPECT_EQ(s.commands_applied, 1U);
+}
+
+TEST(RealTimePath, TheOutputCaptureSeesALogLine) {
+  StdoutStderrCapture output;
+  std::fprintf(stderr, "a log line\n");
+  EXPECT_EQ(output.bytes(), 11);
 }
 
 }  // namespace
