@@ -3,6 +3,9 @@
 #   <test>.sh HIL_SIM HIL_ECU HIL_LATENCY OUT_DIR
 set -euo pipefail
 hil_sim=$1 hil_ecu=$2 hil_latency=$3 out=$4
+# The scripts' python judges with verdict.py (beside this file).
+PYTHONPATH="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)${PYTHONPATH:+:$PYTHONPATH}"
+export PYTHONPATH
 rm -rf "$out" && mkdir -p "$out"
 # One interface per test, so that tests (and other strands' tests) cannot hear each other.
 iface=vhil$$

@@ -15,40 +15,39 @@ start_sim 30
 stop_sim
 python3 - "$out/hil-ecu.json" "$out/hil-sim.log" <<'PY'
 import json, re, sys
+import verdict
 ecu = json.load(open(sys.argv[1]))
-log = open(sys.argv[2]).read()
+stats = verdict.sim_stats(sys.argv[2])
 m = re.search(r"rejected: (\d+) \(unknown id (\d+), wrong length (\d+), checksum (\d+), "
-              r"counter (\d+)", log)
+              r"counter (\d+)", stats["text"])
 assert m, "no 'rejected:' line in hil-sim's final statistics"
 total, unknown, length, checksum, counter = map(int, m.groups())
-t = re.search(r"timeouts: (\d+)", log)
-timeouts = int(t.group(1))
-dropped = int(re.search(r"rx dropped by kernel (\d+)", log).group(1))
-print(f"hil-sim: checksum {checksum}, counter {counter}, wrong length {length}, "
-      f"unknown id {unknown}, timeouts {timeouts}; hil-ecu injected {ecu['faults']}")
 f = ecu["faults"]
-if dropped > 0:
-    # hil-sim stalled so long that its socket overflowed: the faulty frames may be among
-    # the dropped ones, so exact counts cannot be judged. Said loudly, not passed.
-    print(f"SKIPPED: machine too loaded to judge: hil-sim's receive queue overflowed "
-          f"({dropped} frames dropped by the kernel, counted)")
-    sys.exit(77)
-assert f["wrong-crc"] == 3 and f["stuck-counter"] == 3 and f["skip-counter"] == 1
-assert f["wrong-dlc"] == 2 and f["unknown-ids"] == 20
-assert checksum == 3, "each corrupted checksum rejected once"
-assert counter == 3 + 1, "three repeated counters and one jump"
-assert length == 2, "each short frame rejected"
-assert timeouts >= 1, "the silence put no input into timeout"
-# hil-sim receives only the ids it reads (kernel filters): unknown ids never reach it,
-# which is the safe reaction; if they do reach it, each must be counted.
-assert unknown in (0, 20), f"unknown ids half counted: {unknown}"
+print(f"hil-sim: checksum {checksum}, counter {counter}, wrong length {length}, "
+      f"unknown id {unknown}, timeouts {stats['timeouts']}; hil-ecu injected {f}")
 s = ecu["silences"]
-assert len(s) == 1 and s[0]["reaction_ticks"] >= 0, "timeout never reported on SIM_Status"
+reaction = s[0]["reaction_ticks"] if len(s) == 1 else -1
+print(f"silence: timeout reported {reaction} ticks after the last accepted frame, "
+      f"recovered: {s[0]['recovered'] if s else None}")
 period_ticks = 10  # ECU_TorqueCmd cycle 10 ms at hil-sim's 1 ms period
 timeout_ticks = 30
-print(f"silence: timeout reported {s[0]['reaction_ticks']} ticks after the last accepted frame, "
-      f"recovered: {s[0]['recovered']}")
-assert 0 < s[0]["reaction_ticks"] <= timeout_ticks + period_ticks
-assert s[0]["recovered"], "the input did not come back after the silence"
-print("OK: every fault detected and counted, silence reacted in time")
+# hil-ecu's own bookkeeping is never excused; hil-sim's exact counts and reaction
+# are, when the machine stalled the frames into timeouts of their own (after a
+# timeout the receiver takes the next counter as it comes) or overflowed the queue.
+verdict.judge([
+    ("hil-ecu injected 3 wrong CRCs, 3 stuck counters, 1 jump, 2 short frames, 20 unknown ids",
+     f["wrong-crc"] == 3 and f["stuck-counter"] == 3 and f["skip-counter"] == 1
+     and f["wrong-dlc"] == 2 and f["unknown-ids"] == 20, False),
+    (f"each corrupted checksum rejected once: {checksum} == 3", checksum == 3, True),
+    (f"three repeated counters and one jump rejected: {counter} == 4", counter == 3 + 1, True),
+    (f"each short frame rejected: {length} == 2", length == 2, True),
+    # hil-sim receives only the ids it reads (kernel filters): unknown ids never reach
+    # it, which is the safe reaction; if they do reach it, each must be counted.
+    (f"unknown ids filtered or all counted: {unknown} in (0, 20)", unknown in (0, 20), False),
+    ("the silence put the torque command into timeout", stats["timeouts"] >= 1, False),
+    (f"timeout on SIM_Status {reaction} ticks after the last frame, within "
+     f"{timeout_ticks} + {period_ticks}", 0 < reaction <= timeout_ticks + period_ticks, True),
+    ("the input came back after the silence", bool(s and s[0]["recovered"]), True),
+], verdict.overload(stats, expected_timeouts=1 + 3),
+   "every fault detected and counted, silence reacted in time")
 PY

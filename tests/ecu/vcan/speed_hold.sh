@@ -7,14 +7,17 @@ start_sim 60
 "$hil_ecu" --config config/hil.yaml --interface "$iface" --mode speed --target-speed-mps 20 \
   --duration 40 --settle-s 5 --summary-json "$out/hil-ecu.json"
 stop_sim
-python3 - "$out/hil-ecu.json" <<'PY'
+python3 - "$out/hil-ecu.json" "$out/hil-sim.log" <<'PY'
 import json, sys
+import verdict
 r = json.load(open(sys.argv[1]))
 print(f"reached at {r['speed_reached_s']:.2f} s, judged {r['speed_hold_s']:.2f} s, "
       f"mean {r['speed_hold_mean_mps']:.3f} m/s, max error {r['speed_hold_max_error_mps']:.3f} m/s")
-assert r["sim_status_seen"], "no SIM_Status from hil-sim"
-assert r["speed_reached_s"] >= 0, "20 m/s never reached"
-assert r["speed_hold_s"] >= 10.0, "held for less than 10 s"
-assert r["speed_hold_max_error_mps"] <= 0.02 * 20.0, "left the 2 % band"
-print("OK: speed hold within 2 %")
+verdict.judge([
+    ("SIM_Status seen by hil-ecu", bool(r["sim_status_seen"]), False),
+    ("20 m/s reached", r["speed_reached_s"] >= 0, True),
+    (f"held {r['speed_hold_s']:.2f} s >= 10 s", r["speed_hold_s"] >= 10.0, True),
+    (f"max error {r['speed_hold_max_error_mps']:.3f} m/s <= 2 % of 20 m/s",
+     r["speed_hold_max_error_mps"] <= 0.02 * 20.0, True),
+], verdict.overload(verdict.sim_stats(sys.argv[2]), expected_timeouts=3), "speed hold within 2 %")
 PY

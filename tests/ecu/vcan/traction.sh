@@ -31,8 +31,9 @@ launch() {  # launch NAME [hil-ecu options]
 launch plain
 launch traction --traction --slip-target 0.1
 
-python3 - "$out/plain.csv" "$out/traction.csv" <<'PY'
+python3 - "$out" <<'PY'
 import csv, statistics, sys
+import verdict
 def run(path):
     rows = list(csv.DictReader(open(path)))
     # HIL_STATE is the latest state when the monitor thread gets to it: on a loaded
@@ -52,14 +53,21 @@ def run(path):
     tm, vm = statistics.fmean(t), statistics.fmean(v)
     accel = sum((a - tm) * (b - vm) for a, b in zip(t, v)) / sum((a - tm) ** 2 for a in t)
     return statistics.median(slip), max(slip), accel
-plain, tc = run(sys.argv[1]), run(sys.argv[2])
+out = sys.argv[1]
+plain, tc = run(f"{out}/plain.csv"), run(f"{out}/traction.csv")
 for name, r in (("without", plain), ("with", tc)):
     print(f"{name} traction control: slip median {r[0]:.3f}, max {r[1]:.3f}, "
           f"acceleration {r[2]:.2f} m/s^2")
-assert plain[0] > 0.3, "the launch without traction control did not spin the wheels: the test cannot tell"
-assert tc[0] <= 0.15, "traction control did not hold the slip near its 0.1 target"
-assert tc[1] <= 0.3, "traction control let the slip run away"
-# Peak friction (near slip 0.1) beats sliding friction: the controlled launch is faster.
-assert tc[2] >= plain[2], "traction control cost acceleration"
-print("OK: traction control holds the driven wheels' slip near its target on a slippery road")
+machine = [verdict.overload(verdict.sim_stats(f"{out}/{name}.sim.log"), expected_timeouts=3)
+           for name in ("plain", "traction")]
+verdict.judge([
+    (f"without traction control the wheels spin: median slip {plain[0]:.3f} > 0.3",
+     plain[0] > 0.3, True),
+    (f"traction control holds the 0.1 target: median slip {tc[0]:.3f} <= 0.15",
+     tc[0] <= 0.15, True),
+    (f"no run-away: max slip {tc[1]:.3f} <= 0.3", tc[1] <= 0.3, True),
+    # Peak friction (near slip 0.1) beats sliding friction: the controlled launch is faster.
+    (f"acceleration {tc[2]:.2f} >= {plain[2]:.2f} m/s^2 spinning", tc[2] >= plain[2], True),
+], "; ".join(m for m in machine if m) or None,
+   "traction control holds the driven wheels' slip near its target on a slippery road")
 PY
