@@ -40,3 +40,20 @@ stop_sim() {  # SIGINT: hil-sim prints its final statistics
   wait "$sim_pid" || true
   cat "$out/hil-sim.log"
 }
+# The model's own state, recorded over LCM: a private group port per test run, on
+# loopback (a bare guest needs the multicast route).
+lcm_url="udpm://239.255.76.67:$((20000 + $$ % 20000))?ttl=0"
+hil_log=$(dirname "$hil_ecu")/../hil-log/hil-log
+start_recording() {  # start_recording FILE.lcm: lcm-logger on $lcm_url
+  command -v lcm-logger >/dev/null || { echo "SKIPPED: lcm-logger not installed"; exit 77; }
+  ip link set lo up 2>/dev/null || true
+  ip route show 224.0.0.0/4 2>/dev/null | grep -q . || ip route add 224.0.0.0/4 dev lo 2>/dev/null || true
+  lcm-logger --quiet --lcm-url="$lcm_url" "$1" >"$1.logger.log" 2>&1 &
+  logger_pid=$!
+  started+=("$logger_pid")
+}
+stop_recording() {  # stop_recording FILE.lcm FILE.csv FIELDS: HIL_STATE's FIELDS as CSV
+  kill -INT "$logger_pid" 2>/dev/null || true
+  wait "$logger_pid" || true
+  "$hil_log" csv "$1" --output "$2" --fields "$3"
+}

@@ -6,26 +6,16 @@
 # slip stays near the 0.1 target and the car accelerates harder (peak friction beats
 # sliding friction).
 source "$(dirname "$0")/common.sh"
-# A private LCM group port per test run, on loopback; a bare guest needs the route.
-lcm_url="udpm://239.255.76.67:$((20000 + $$ % 20000))?ttl=0"
-ip link set lo up 2>/dev/null || true
-ip route show 224.0.0.0/4 2>/dev/null | grep -q . || ip route add 224.0.0.0/4 dev lo 2>/dev/null || true
-command -v lcm-logger >/dev/null || { echo "SKIPPED: lcm-logger not installed"; exit 77; }
-hil_log=$(dirname "$hil_ecu")/../hil-log/hil-log
 
 launch() {  # launch NAME [hil-ecu options]
   local name=$1
   shift
-  lcm-logger --quiet --lcm-url="$lcm_url" "$out/$name.lcm" >"$out/$name.logger.log" 2>&1 &
-  local logger=$!
-  started+=("$logger")
+  start_recording "$out/$name.lcm"
   start_sim 12 --road-friction 0.3 --lcm-url "$lcm_url"
   "$hil_ecu" --config config/hil.yaml --interface "$iface" --mode launch --launch-torque-nm 800 \
     --duration 6 "$@" --summary-json "$out/$name.json" >"$out/$name.ecu.log"
   stop_sim >"$out/$name.sim.log"
-  kill -INT "$logger"
-  wait "$logger" || true
-  "$hil_log" csv "$out/$name.lcm" --output "$out/$name.csv" --fields \
+  stop_recording "$out/$name.lcm" "$out/$name.csv" \
     sim_time_s,speed_over_ground_mps,wheel_slip_ratio_rl,wheel_slip_ratio_rr,commanded_drive_torque_Nm_rl
 }
 launch plain
@@ -41,10 +31,11 @@ def run(path):
     # Judged while the launch torque is applied and the car rolls (>= 3 m/s, where
     # slip ratio is well defined).
     driving = [i for i, r in enumerate(rows) if float(r["commanded_drive_torque_Nm_rl"]) > 0.0]
-    assert driving, f"{path}: no drive torque ever reached the model"
-    judged = [r for r in rows[: driving[-1] + 1] if float(r["speed_over_ground_mps"]) >= 3.0]
+    judged = [r for r in rows[: driving[-1] + 1] if float(r["speed_over_ground_mps"]) >= 3.0
+              ] if driving else []
     print(f"{path}: {len(rows)} states recorded, {len(judged)} judged")
-    assert len(judged) >= 100, f"{path}: too few states at >= 3 m/s under torque to judge"
+    if len(judged) < 100:
+        return None  # too few states at >= 3 m/s under torque to judge
     slip = [max(float(r["wheel_slip_ratio_rl"]), float(r["wheel_slip_ratio_rr"])) for r in judged]
     t = [float(r["sim_time_s"]) for r in judged]
     v = [float(r["speed_over_ground_mps"]) for r in judged]
@@ -55,11 +46,15 @@ def run(path):
     return statistics.median(slip), max(slip), accel
 out = sys.argv[1]
 plain, tc = run(f"{out}/plain.csv"), run(f"{out}/traction.csv")
+machine = [verdict.overload(verdict.sim_stats(f"{out}/{name}.sim.log"), expected_timeouts=3)
+           for name in ("plain", "traction")]
+machine = "; ".join(m for m in machine if m) or None
+if plain is None or tc is None:
+    verdict.judge([("100 states or more at >= 3 m/s under torque in both runs", False, True)],
+                  machine, "")
 for name, r in (("without", plain), ("with", tc)):
     print(f"{name} traction control: slip median {r[0]:.3f}, max {r[1]:.3f}, "
           f"acceleration {r[2]:.2f} m/s^2")
-machine = [verdict.overload(verdict.sim_stats(f"{out}/{name}.sim.log"), expected_timeouts=3)
-           for name in ("plain", "traction")]
 verdict.judge([
     (f"without traction control the wheels spin: median slip {plain[0]:.3f} > 0.3",
      plain[0] > 0.3, True),
@@ -68,6 +63,5 @@ verdict.judge([
     (f"no run-away: max slip {tc[1]:.3f} <= 0.3", tc[1] <= 0.3, True),
     # Peak friction (near slip 0.1) beats sliding friction: the controlled launch is faster.
     (f"acceleration {tc[2]:.2f} >= {plain[2]:.2f} m/s^2 spinning", tc[2] >= plain[2], True),
-], "; ".join(m for m in machine if m) or None,
-   "traction control holds the driven wheels' slip near its target on a slippery road")
+], machine, "traction control holds the driven wheels' slip near its target on a slippery road")
 PY
