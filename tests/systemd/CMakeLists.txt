@@ -1,0 +1,17 @@
+# hil-sim's systemd contract: the notifier against our own NOTIFY_SOCKET (unit),
+# hil-sim itself under a fake manager (vcan), and the installed units under real
+# systemd in the QEMU guest (vcan; tests/vm/run-in-vm --systemd).
+if(NOT TARGET hil_sim_notifier OR NOT TARGET PkgConfig::SYSTEMD)
+  message(STATUS "tests/systemd: hil-sim not built with libsystemd, no tests")
+  return()
+endif()
+add_library(hil_notify_socket STATIC notify_socket.cpp)
+target_include_directories(hil_notify_socket PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+hil_warnings(hil_notify_socket)
+
+hil_gtest(NAME test_service_notifier SOURCES test_service_notifier.cpp
+          LIBS hil_sim_notifier hil_notify_socket)
+hil_gtest(NAME test_hil_sim_notify SOURCES test_hil_sim_notify.cpp
+          LIBS hil_notify_socket hil_vcan_support LABELS vcan)
+target_compile_definitions(test_hil_sim_notify PRIVATE HIL_SIM_BINARY="$<TARGET_FILE:hil-sim>")
+add_dependencies(test_hil_sim_notify hil-sim)
