@@ -15,3 +15,4 @@ hil_gtest(NAME test_hil_sim_notify SOURCES test_hil_sim_notify.cpp
           LIBS hil_notify_socket hil_vcan_support LABELS vcan)
 target_compile_definitions(test_hil_sim_notify PRIVATE HIL_SIM_BINARY="$<TARGET_FILE:hil-sim>")
 add_dependencies(test_hil_sim_notify hil-sim)
+target_compile_definitions(test_hil_sim_notify PRIVATE HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

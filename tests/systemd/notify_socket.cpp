@@ -17,7 +17,7 @@ namespace hil::systemd::testing {
 NotifySocket::NotifySocket() {
   static std::atomic<int> counter{0};
   path_ = (std::filesystem::temp_directory_path() /
-           ("hil-notify-" + std::to_string(getpid()) + "-" + std::to_string(counter++)))
+           ("hil-notify-socket-" + std::to_string(getpid()) + "-" + std::to_string(counter++)))
               .string();
   sockaddr_un address{};
   address.sun_family = AF_UNIX;

@@ -29,8 +29,7 @@ constexpr seconds kHangGuard{120};  // start-up in an emulated guest is slow; no
 
 // The default configuration, its DBC and vehicle named by absolute paths.
 std::string write_config(const std::string& dir) {
-  const char* source = std::getenv("HIL_SOURCE_DIR");
-  const std::string config_dir = std::string(source != nullptr ? source : ".") + "/config";
+  const std::string config_dir = std::string(HIL_SOURCE_DIR) + "/config";
   std::string yaml = can_testing::read_file(config_dir + "/hil.yaml");
   yaml.replace(yaml.find("dbc: hil.dbc"), 12, "dbc: " + config_dir + "/hil.dbc");
   yaml.replace(yaml.find("vehicle: vehicles/"), 18, "vehicle: " + config_dir + "/vehicles/");
@@ -48,7 +47,7 @@ class SimProcess {
     pid_ = fork();
     if (pid_ != 0) return;
     std::freopen(output.c_str(), "w", stdout);
-    std::freopen(output.c_str(), "a", stderr);
+    dup2(STDOUT_FILENO, STDERR_FILENO);  // one file offset: neither overwrites the other
     setenv("NOTIFY_SOCKET", notify_socket.c_str(), 1);
     setenv("WATCHDOG_USEC", std::to_string(kWatchdog.count() * 1000).c_str(), 1);
     setenv("WATCHDOG_PID", std::to_string(getpid()).c_str(), 1);  // prlimit/setpriv exec
@@ -65,6 +64,20 @@ class SimProcess {
     }
   }
   pid_t pid() const { return pid_; }
+  // The first notification carrying `line`; gives up at once if hil-sim exits first.
+  bool wait_for(NotifySocket& socket, const std::string& line,
+                std::vector<Notification>* seen = nullptr) {
+    const auto give_up = std::chrono::steady_clock::now() + kHangGuard;
+    while (std::chrono::steady_clock::now() < give_up) {
+      if (socket.wait_for(line, milliseconds(200), seen)) return true;
+      int status = 0;
+      if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        pid_ = -1;
+        return false;
+      }
+    }
+    return false;
+  }
   std::string output() const { return can_testing::read_file(output_); }
   // Exit status, or -1 if it was killed by a signal or did not exit within the guard.
   int wait() {
@@ -100,7 +113,7 @@ class HilSimServiceContract : public ::testing::Test {
   void SetUp() override {
     vcan_ = can_testing::VcanInterface::create(false);
     if (!vcan_) GTEST_SKIP() << can_testing::kNoVcan;
-    dir_ = can_testing::temp_path("notify");
+    dir_ = can_testing::temp_path("sim-contract");
     std::filesystem::create_directories(dir_);
     config_ = write_config(dir_);
   }
@@ -137,7 +150,7 @@ TEST_F(HilSimServiceContract, ReadyThenWatchdogOnlyWhileRunningThenStoppingOnSig
   SimProcess sim(sim_args(false), socket_.path(), dir_ + "/sim.out");
   ASSERT_GT(sim.pid(), 0);
   std::vector<Notification> before_ready;
-  ASSERT_TRUE(socket_.wait_for("READY=1", kHangGuard, &before_ready)) << sim.output();
+  ASSERT_TRUE(sim.wait_for(socket_, "READY=1", &before_ready)) << sim.output();
   for (const Notification& n : before_ready) {
     EXPECT_FALSE(has_assignment(n.text, "WATCHDOG=1")) << "watchdog ping before READY=1";
   }
@@ -170,10 +183,10 @@ TEST_F(HilSimServiceContract, ReadyThenWatchdogOnlyWhileRunningThenStoppingOnSig
 
   // Continued: the loop advances again and so do the pings.
   ASSERT_EQ(kill(sim.pid(), SIGCONT), 0);
-  EXPECT_TRUE(socket_.wait_for("WATCHDOG=1", kHangGuard)) << sim.output();
+  EXPECT_TRUE(sim.wait_for(socket_, "WATCHDOG=1")) << sim.output();
 
   ASSERT_EQ(kill(sim.pid(), SIGTERM), 0);
-  EXPECT_TRUE(socket_.wait_for("STOPPING=1", kHangGuard)) << sim.output();
+  EXPECT_TRUE(sim.wait_for(socket_, "STOPPING=1")) << sim.output();
   EXPECT_EQ(sim.wait(), 0) << sim.output();
   EXPECT_NE(sim.output().find("ticks executed"), std::string::npos) << sim.output();
 }
@@ -195,8 +208,8 @@ TEST_F(HilSimServiceContract, RequireRtRefusesToStartWithoutRealtime) {
 TEST_F(HilSimServiceContract, WithoutRequireRtRunsBestEffortWithAWarning) {
   SimProcess sim(without_realtime(sim_args(false)), socket_.path(), dir_ + "/sim.out");
   ASSERT_GT(sim.pid(), 0);
-  ASSERT_TRUE(socket_.wait_for("READY=1", kHangGuard)) << sim.output();
-  EXPECT_TRUE(socket_.wait_for("WATCHDOG=1", kHangGuard)) << sim.output();
+  ASSERT_TRUE(sim.wait_for(socket_, "READY=1")) << sim.output();
+  EXPECT_TRUE(sim.wait_for(socket_, "WATCHDOG=1")) << sim.output();
   ASSERT_EQ(kill(sim.pid(), SIGTERM), 0);
   EXPECT_EQ(sim.wait(), 0) << sim.output();
   const std::string output = sim.output();

@@ -237,7 +237,8 @@ int run(const Options& options) {
     }
     while (handoff->frames.pop(record)) sink->on_frame(record, last_tick);
     const auto now = std::chrono::steady_clock::now();
-    notifier.keep_alive(last_tick, now);
+    // No ping before READY=1: until the first snapshot the loop has not ticked once.
+    if (ready) notifier.keep_alive(last_tick, now);
     if (now - last_status > std::chrono::seconds(1)) {
       const hil::rt::Snapshot& s = handoff->snapshots.read();
       notifier.status("tick " + std::to_string(s.tick) + ", misses " +
