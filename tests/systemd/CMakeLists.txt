@@ -16,3 +16,9 @@ hil_gtest(NAME test_hil_sim_notify SOURCES test_hil_sim_notify.cpp
 target_compile_definitions(test_hil_sim_notify PRIVATE HIL_SIM_BINARY="$<TARGET_FILE:hil-sim>")
 add_dependencies(test_hil_sim_notify hil-sim)
 target_compile_definitions(test_hil_sim_notify PRIVATE HIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Installs the build and starts the units: only under systemd as PID 1 inside
+# tests/vm/run-in-vm --systemd (skips, exit 77, elsewhere).
+add_test(NAME systemd_units_live COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/units-live
+                                         ${PROJECT_BINARY_DIR})
+set_tests_properties(systemd_units_live PROPERTIES LABELS vcan SKIP_RETURN_CODE 77 TIMEOUT 300)
