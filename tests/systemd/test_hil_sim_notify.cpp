@@ -25,6 +25,19 @@ using std::chrono::seconds;
 namespace can_testing = hil::can::testing;
 
 constexpr milliseconds kWatchdog{1000};
+// AddressSanitizer turns mlockall() into a no-op that succeeds (it cannot lock its shadow
+// memory), so an ASan hil-sim never reports an mlockall failure; SCHED_FIFO still fails.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kMlockallIsReal = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kMlockallIsReal = false;
+#else
+constexpr bool kMlockallIsReal = true;
+#endif
+#else
+constexpr bool kMlockallIsReal = true;
+#endif
 constexpr seconds kHangGuard{120};  // start-up in an emulated guest is slow; not an assertion
 
 // The default configuration, its DBC and vehicle named by absolute paths.
@@ -197,7 +210,9 @@ TEST_F(HilSimServiceContract, RequireRtRefusesToStartWithoutRealtime) {
   EXPECT_EQ(sim.wait(), 4) << sim.output();  // documented: --require-rt, no SCHED_FIFO/mlockall
   const std::string output = sim.output();
   EXPECT_NE(output.find("real-time setup failed (--require-rt)"), std::string::npos) << output;
-  EXPECT_NE(output.find("mlockall"), std::string::npos) << output;
+  if (kMlockallIsReal) {
+    EXPECT_NE(output.find("mlockall"), std::string::npos) << output;
+  }
   EXPECT_NE(output.find("SCHED_FIFO"), std::string::npos) << output;
   for (const Notification& n : socket_.drain()) {
     EXPECT_FALSE(has_assignment(n.text, "READY=1")) << "READY=1 from a refused start";
@@ -214,7 +229,9 @@ TEST_F(HilSimServiceContract, WithoutRequireRtRunsBestEffortWithAWarning) {
   EXPECT_EQ(sim.wait(), 0) << sim.output();
   const std::string output = sim.output();
   EXPECT_NE(output.find("warning: running best-effort"), std::string::npos) << output;
-  EXPECT_NE(output.find("mlockall"), std::string::npos) << output;
+  if (kMlockallIsReal) {
+    EXPECT_NE(output.find("mlockall"), std::string::npos) << output;
+  }
   EXPECT_NE(output.find("SCHED_FIFO"), std::string::npos) << output;
 }
 
