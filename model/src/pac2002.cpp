@@ -82,22 +82,31 @@ ClampedInput clamp_inputs(const Pac2002Parameters& p, const TireInput& in) {
   return c;
 }
 
-double load_increment(const Pac2002Parameters& p, double Fz_N) {
-  const double Fz0 = p.FNOMIN * p.LFZO;
-  return (Fz_N - Fz0) / Fz0;
+double load_increment(const Pac2002Parameters& p, const Pac2002Quotients& q, double Fz_N) {
+  return (Fz_N - p.FNOMIN * p.LFZO) * q.per_Fz0;
 }
 
 double slip_stiffness_x(const Pac2002Parameters& p, double Fz_N, double dfz) {
   return Fz_N * (p.PKX1 + p.PKX2 * dfz) * std::exp(p.PKX3 * dfz) * p.LKX;
 }
 
-double cornering_stiffness_y(const Pac2002Parameters& p, double Fz_N, double gamma_y) {
+double cornering_stiffness_y(const Pac2002Parameters& p, const Pac2002Quotients& q, double Fz_N,
+                             double gamma_y) {
   const double Fz0 = p.FNOMIN * p.LFZO;
-  return p.PKY1 * Fz0 * sin_2atan(Fz_N / guarded(p.PKY2 * Fz0)) *
-         (1.0 - p.PKY3 * std::abs(gamma_y)) * p.LKY;
+  return p.PKY1 * Fz0 * sin_2atan(Fz_N * q.per_PKY2_Fz0) * (1.0 - p.PKY3 * std::abs(gamma_y)) *
+         p.LKY;
 }
 
 }  // namespace
+
+// Reciprocals of parameter-only divisors (guarded like the rest), computed once so that an
+// evaluation multiplies instead of dividing.
+Pac2002Quotients::Pac2002Quotients(const Pac2002Parameters& p)
+    : per_Fz0(1.0 / (p.FNOMIN * p.LFZO)),
+      R0_per_Fz0(p.UNLOADED_RADIUS / (p.FNOMIN * p.LFZO)),
+      per_PKY2_Fz0(1.0 / guarded(p.PKY2 * (p.FNOMIN * p.LFZO))),
+      per_FNOMIN(1.0 / p.FNOMIN),
+      per_LONGVL(1.0 / p.LONGVL) {}
 
 std::optional<Pac2002ParameterError> find_parameter_error(const Pac2002Parameters& p) {
   // Comparisons are written so that NaN fails them.
@@ -121,7 +130,7 @@ std::optional<Pac2002ParameterError> find_parameter_error(const Pac2002Parameter
     return Pac2002ParameterError{
         "PKX1", "longitudinal slip stiffness PKX1 * LKX at FNOMIN must be positive"};
   }
-  if (!(cornering_stiffness_y(p, Fz0, 0.0) < 0.0)) {
+  if (!(cornering_stiffness_y(p, Pac2002Quotients(p), Fz0, 0.0) < 0.0)) {
     return Pac2002ParameterError{
         "PKY1",
         "cornering stiffness at FNOMIN must be negative in ISO-W axes (PKY1 < 0 with PKY2 > 0): "
@@ -131,7 +140,7 @@ std::optional<Pac2002ParameterError> find_parameter_error(const Pac2002Parameter
 }
 
 Pac2002Tire::Pac2002Tire(const Pac2002Parameters& parameters, std::string name)
-    : p_(parameters), name_(std::move(name)) {
+    : p_(parameters), q_(parameters), name_(std::move(name)) {
   if (const auto error = find_parameter_error(p_)) {
     throw ConfigError("key '" + std::string(error->key) + "': " + std::string(error->reason));
   }
@@ -153,15 +162,18 @@ Pac2002Details Pac2002Tire::compute(const TireInput& in, bool with_pure_moment) 
   const double alpha = c.alpha_rad;
   const double gamma = c.gamma_rad;
   const double R0 = p.UNLOADED_RADIUS;
-  const double Fz0 = p.FNOMIN * p.LFZO;  // scaled nominal load Fz0'
-  const double dfz = load_increment(p, Fz);
+  const Pac2002Quotients& q = q_;
+  const double dfz = load_increment(p, q, Fz);
   const double lmux = p.LMUX * c.mu_road;  // road friction scales the peak friction
   const double lmuy = p.LMUY * c.mu_road;
+  const double per_lmuy = 1.0 / guarded(lmuy);
   // Reversing: the slip angle stays the angle of the sliding velocity (Fy opposes Vy
   // either way); only the pneumatic trail changes side and My changes sign.
   const double sgn_Vx = c.Vx_mps < 0.0 ? -1.0 : 1.0;
   const double alpha_star = std::tan(alpha);
-  const double cos_alpha = std::cos(alpha);
+  // cos(alpha) = 1 / sqrt(1 + tan^2 alpha) for |alpha| < pi/2 (kAlphaBound_rad): one
+  // transcendental call fewer.
+  const double cos_alpha = cos_atan(alpha_star);
   const double gamma_x = gamma * p.LGAX;
   const double gamma_y = gamma * p.LGAY;
   const double gamma_z = gamma * p.LGAZ;
@@ -189,7 +201,8 @@ Pac2002Details Pac2002Tire::compute(const TireInput& in, bool with_pure_moment) 
   const double Dy = mu_y * Fz;
   const double Ey = curvature((p.PEY1 + p.PEY2 * dfz) *
                               (1.0 - (p.PEY3 + p.PEY4 * gamma_y) * sgn(alpha_y)) * p.LEY);
-  const double Ky = cornering_stiffness_y(p, Fz, gamma_y);
+  const double Ky = cornering_stiffness_y(p, q, Fz, gamma_y);
+  const double per_Ky = 1.0 / guarded(Ky);
   const double By = Ky / guarded(Cy * Dy);
   const double Fy0 = Dy * std::sin(magic_angle(By, Cy, Ey, alpha_y)) + SVy;
 
@@ -197,17 +210,17 @@ Pac2002Details Pac2002Tire::compute(const TireInput& in, bool with_pure_moment) 
   const double SHt = p.QHZ1 + p.QHZ2 * dfz + (p.QHZ3 + p.QHZ4 * dfz) * gamma_z;
   const double alpha_t = alpha_star + SHt;
   const double Bt = (p.QBZ1 + p.QBZ2 * dfz + p.QBZ3 * dfz * dfz) *
-                    (1.0 + p.QBZ4 * gamma_z + p.QBZ5 * std::abs(gamma_z)) * p.LKY / guarded(lmuy);
+                    (1.0 + p.QBZ4 * gamma_z + p.QBZ5 * std::abs(gamma_z)) * p.LKY * per_lmuy;
   const double Ct = p.QCZ1;
   const double Dt = Fz * (p.QDZ1 + p.QDZ2 * dfz) *
-                    (1.0 + p.QDZ3 * gamma_z + p.QDZ4 * gamma_z * gamma_z) * (R0 / Fz0) * p.LTR *
+                    (1.0 + p.QDZ3 * gamma_z + p.QDZ4 * gamma_z * gamma_z) * q.R0_per_Fz0 * p.LTR *
                     sgn_Vx;
   const double Et = curvature((p.QEZ1 + p.QEZ2 * dfz + p.QEZ3 * dfz * dfz) *
                               (1.0 + (p.QEZ4 + p.QEZ5 * gamma_z) * (2.0 / std::numbers::pi) *
                                          std::atan(Bt * Ct * alpha_t)));
-  const double SHf = SHy + SVy / guarded(Ky);
+  const double SHf = SHy + SVy * per_Ky;
   const double alpha_r = alpha_star + SHf;
-  const double Br = p.QBZ9 * p.LKY / guarded(lmuy) + p.QBZ10 * By * Cy;
+  const double Br = p.QBZ9 * p.LKY * per_lmuy + p.QBZ10 * By * Cy;
   const double Dr =
       Fz * ((p.QDZ6 + p.QDZ7 * dfz) * p.LRES + (p.QDZ8 + p.QDZ9 * dfz) * gamma_z) * R0 * lmuy;
   // The pure moment is not part of the combined result: only for the details.
@@ -241,13 +254,14 @@ Pac2002Details Pac2002Tire::compute(const TireInput& in, bool with_pure_moment) 
   const double Fy = Gyk * Fy0 + SVyk;
 
   // Combined aligning moment: equivalent slip angles, and the moment arm s of Fx.
-  const double Kx_over_Ky = Kx / guarded(Ky);
+  const double Kx_over_Ky = Kx * per_Ky;
   const double kappa_equiv2 = Kx_over_Ky * Kx_over_Ky * kappa * kappa;
   const double alpha_t_eq = std::sqrt(alpha_t * alpha_t + kappa_equiv2) * sgn(alpha_t);
   const double alpha_r_eq = std::sqrt(alpha_r * alpha_r + kappa_equiv2) * sgn(alpha_r);
   const double t = Dt * std::cos(magic_angle(Bt, Ct, Et, alpha_t_eq)) * cos_alpha;
   const double Mzr = Dr * cos_atan(Br * alpha_r_eq) * cos_alpha;
-  const double s = R0 * (p.SSZ1 + p.SSZ2 * (Fy / Fz0) + (p.SSZ3 + p.SSZ4 * dfz) * gamma_z) * p.LS;
+  const double s =
+      R0 * (p.SSZ1 + p.SSZ2 * (Fy * q.per_Fz0) + (p.SSZ3 + p.SSZ4 * dfz) * gamma_z) * p.LS;
   const double Mz = -t * (Fy - SVyk) + Mzr + s * Fx;
 
   // Below VXLOW a slip angle computed from the wheel velocities loses meaning: fade Fy
@@ -261,10 +275,10 @@ Pac2002Details Pac2002Tire::compute(const TireInput& in, bool with_pure_moment) 
   }
   const double Fy_faded = in.transient_slip ? Fy : Fy * fade;
   const double Mx =
-      R0 * Fz * (p.QSX1 * p.LVMX - p.QSX2 * gamma + p.QSX3 * Fy_faded / p.FNOMIN) * p.LMX;
-  const double Vx_ratio = c.Vx_mps / p.LONGVL;
+      R0 * Fz * (p.QSX1 * p.LVMX - p.QSX2 * gamma + p.QSX3 * Fy_faded * q.per_FNOMIN) * p.LMX;
+  const double Vx_ratio = c.Vx_mps * q.per_LONGVL;
   const double My = -sgn_Vx * R0 * Fz *
-                    (p.QSY1 + p.QSY2 * Fx / p.FNOMIN + p.QSY3 * std::abs(Vx_ratio) +
+                    (p.QSY1 + p.QSY2 * Fx * q.per_FNOMIN + p.QSY3 * std::abs(Vx_ratio) +
                      p.QSY4 * Vx_ratio * Vx_ratio * Vx_ratio * Vx_ratio) *
                     p.LMY * fade;
 
@@ -298,14 +312,14 @@ Pac2002Details Pac2002Tire::compute(const TireInput& in, bool with_pure_moment) 
 double Pac2002Tire::longitudinal_stiffness_N(double Fz_N) const {
   if (!std::isfinite(Fz_N) || Fz_N <= 0.0) return 0.0;
   const LoadAtLimits load = load_at_limits(p_, Fz_N);
-  return slip_stiffness_x(p_, load.Fz_N, load_increment(p_, load.Fz_N)) * load.scale;
+  return slip_stiffness_x(p_, load.Fz_N, load_increment(p_, q_, load.Fz_N)) * load.scale;
 }
 
 double Pac2002Tire::cornering_stiffness_N_per_rad(double Fz_N) const {
   if (!std::isfinite(Fz_N) || Fz_N <= 0.0) return 0.0;
   const LoadAtLimits load = load_at_limits(p_, Fz_N);
   // dFy/dalpha_input = dFy/dalpha_iso * dalpha_iso/dalpha_input.
-  return cornering_stiffness_y(p_, load.Fz_N, 0.0) * kIsoAlphaPerInputAlpha * load.scale;
+  return cornering_stiffness_y(p_, q_, load.Fz_N, 0.0) * kIsoAlphaPerInputAlpha * load.scale;
 }
 
 }  // namespace hil::model

@@ -98,10 +98,14 @@ void TwinTrackDynamics::derivative(const StateVector& x, const StepInputs& u,
   const Eigen::Vector3d up_body = level.row(2).transpose();  // earth z in body axes
 
   const double r = p_.wheel_radius_m;
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();
-  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
   const auto& tt = p_.tire_transient;
 
+  // Three passes over the wheels: kinematics and slips, then the transcendental calls
+  // (slip angles and tires) back to back, then forces and wheel spin. Grouping the calls
+  // keeps few values live across them (no register spills per call) and lets the CPU
+  // overlap the independent wheels; the arithmetic is that of one pass.
+  std::array<TireInput, kWheelCount> tire_in;
+  PerWheel tan_alpha{};
   for (std::size_t i = 0; i < kWheelCount; ++i) {
     const Eigen::Vector3d& r_anchor = anchor_[i];
     // Suspension (eq. 5): spring length from the anchor height above the wheel
@@ -139,21 +143,30 @@ void TwinTrackDynamics::derivative(const StateVector& x, const StepInputs& u,
     ev.reference_speed_y_mps[i] = Vref_y;
     dx[kDeflectionX + static_cast<int>(i)] = dux;
     dx[kDeflectionY + static_cast<int>(i)] = duy;
-    const double kappa =
-        ux / tt.relaxation_length_x_m +
-        tt.low_speed_damping_x_s_per_m * low_speed_weight(Vref_x, tt.fade_speed_mps) * dux;
-    const double tan_alpha =
-        uy / tt.relaxation_length_y_m +
-        tt.low_speed_damping_y_s_per_m * low_speed_weight(Vref_y, tt.fade_speed_mps) * duy;
-    TireInput tire_in;
-    tire_in.Fz_N = Fz;
-    tire_in.kappa = kappa;
-    tire_in.alpha_rad = std::atan(tan_alpha);
-    tire_in.Vx_mps = Vx;
-    tire_in.road_friction = u.road_friction;
-    tire_in.transient_slip = true;  // the relaxation states: defined at standstill
-    const TireForces tf = tires_[i]->evaluate(tire_in);
+    TireInput& in = tire_in[i];
+    in.Fz_N = Fz;
+    in.kappa = ux / tt.relaxation_length_x_m +
+               tt.low_speed_damping_x_s_per_m * low_speed_weight(Vref_x, tt.fade_speed_mps) * dux;
+    tan_alpha[i] = uy / tt.relaxation_length_y_m + tt.low_speed_damping_y_s_per_m *
+                                                       low_speed_weight(Vref_y, tt.fade_speed_mps) *
+                                                       duy;
+    in.Vx_mps = Vx;
+    in.road_friction = u.road_friction;
+    in.transient_slip = true;  // the relaxation states: defined at standstill
+  }
 
+  std::array<TireForces, kWheelCount> tire_forces;
+  for (std::size_t i = 0; i < kWheelCount; ++i) tire_in[i].alpha_rad = std::atan(tan_alpha[i]);
+  for (std::size_t i = 0; i < kWheelCount; ++i) tire_forces[i] = tires_[i]->evaluate(tire_in[i]);
+
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < kWheelCount; ++i) {
+    const Eigen::Vector3d& r_anchor = anchor_[i];
+    const TireForces& tf = tire_forces[i];
+    const double Fz = tire_in[i].Fz_N;
+    const double cd = u.cos_steer[i], sd = u.sin_steer[i];
+    const double omega = x[kWheelOmega + static_cast<int>(i)];
     // Tire and spring forces act at the anchor (eq. 4); the aligning moment about
     // the earth vertical through the wheel.
     const Eigen::Vector3d f_level(cd * tf.Fx_N - sd * tf.Fy_N, sd * tf.Fx_N + cd * tf.Fy_N, Fz);
@@ -189,8 +202,8 @@ void TwinTrackDynamics::derivative(const StateVector& x, const StepInputs& u,
     WheelOutputs& wo = ev.wheel[i];
     wo.omega_radps = omega;
     wo.speed_mps = omega * r;
-    wo.slip_ratio = kappa;
-    wo.slip_angle_rad = tire_in.alpha_rad;
+    wo.slip_ratio = tire_in[i].kappa;
+    wo.slip_angle_rad = tire_in[i].alpha_rad;
     wo.Fz_N = Fz;
     wo.Fx_N = tf.Fx_N;
     wo.Fy_N = tf.Fy_N;

@@ -48,6 +48,16 @@ struct Pac2002ParameterError {
 // Ky < 0: forces that oppose the slip).
 std::optional<Pac2002ParameterError> find_parameter_error(const Pac2002Parameters& p);
 
+// Parameter-only quotients the formulas use, computed once per tire.
+struct Pac2002Quotients {
+  explicit Pac2002Quotients(const Pac2002Parameters& p);
+  double per_Fz0;       // 1 / (FNOMIN LFZO)
+  double R0_per_Fz0;    // UNLOADED_RADIUS / (FNOMIN LFZO)
+  double per_PKY2_Fz0;  // 1 / (PKY2 FNOMIN LFZO), guarded against 0
+  double per_FNOMIN;
+  double per_LONGVL;
+};
+
 class Pac2002Tire final : public TireModel {
  public:
   // Throws ConfigError naming the key if find_parameter_error() finds one.
@@ -67,6 +77,7 @@ class Pac2002Tire final : public TireModel {
   Pac2002Details compute(const TireInput& in, bool with_pure_moment) const;
 
   Pac2002Parameters p_;
+  Pac2002Quotients q_;
   std::string name_;
 };
 
