@@ -191,12 +191,13 @@ SevenDofModel::TireForces SevenDofModel::tire_forces(const StateVector& x, const
   const double Vy = x[kVy];
   const double r = x[kYawRate];
   const double peak_scale = road_friction_ / p.tire_nominal_load_N;
-  double Fx_body = 0.0;
-  double Fy_body = 0.0;
-  double Mz = 0.0;
+  // Slips of every wheel first, then the Magic Formula calls back to back, then the sums:
+  // the independent wheels' transcendental calls can overlap, and few values stay live
+  // across them. The arithmetic is that of one pass per wheel.
+  PerWheel vy_over_vx{};
   for (std::size_t i = 0; i < wheel_count_; ++i) {
     // Eqs. 11 to 13: quasi-static load from the previous sub-step's mean acceleration.
-    const double Fz =
+    f.Fz_N[i] =
         std::max(0.0, static_load_N_[i] + p.mass_kg * (longitudinal_transfer_[i] * load_accel.x() +
                                                        lateral_transfer_[i] * load_accel.y()));
     // Wheel-centre velocity, body axes, then wheel axes.
@@ -209,14 +210,26 @@ SevenDofModel::TireForces SevenDofModel::tire_forces(const StateVector& x, const
     // Eqs. 6, 7 in one: the denominator is the larger of |R omega| and |Vx|, held at
     // low_speed_mps or above (the text's singularities at R omega = 0 and Vx = 0).
     const double rim_speed = p.rolling_radius_m * x[kOmega0 + static_cast<int>(i)];
-    const double kappa =
+    f.kappa[i] =
         (rim_speed - vx_w) / std::max({std::abs(rim_speed), std::abs(vx_w), p.low_speed_mps});
-    // Eqs. 8 to 10 with one restoring sign (ISO-W): alpha > 0 when the patch slides right.
-    const double alpha = -std::atan(vy_w / std::max(std::abs(vx_w), p.low_speed_mps));
-    const double peak_x = p.longitudinal.D_N * Fz * peak_scale;
-    const double peak_y = p.lateral.D_N * Fz * peak_scale;
-    double Fx = magic_formula(p.longitudinal, peak_x, kappa);  // eq. 14
-    double Fy = magic_formula(p.lateral, peak_y, alpha);       // eq. 15
+    vy_over_vx[i] = vy_w / std::max(std::abs(vx_w), p.low_speed_mps);
+  }
+  // Eqs. 8 to 10 with one restoring sign (ISO-W): alpha > 0 when the patch slides right.
+  for (std::size_t i = 0; i < wheel_count_; ++i) f.alpha_rad[i] = -std::atan(vy_over_vx[i]);
+  for (std::size_t i = 0; i < wheel_count_; ++i) {
+    f.Fx_N[i] = magic_formula(p.longitudinal, p.longitudinal.D_N * f.Fz_N[i] * peak_scale,
+                              f.kappa[i]);  // eq. 14
+    f.Fy_N[i] =
+        magic_formula(p.lateral, p.lateral.D_N * f.Fz_N[i] * peak_scale, f.alpha_rad[i]);  // eq. 15
+  }
+  double Fx_body = 0.0;
+  double Fy_body = 0.0;
+  double Mz = 0.0;
+  for (std::size_t i = 0; i < wheel_count_; ++i) {
+    const double peak_x = p.longitudinal.D_N * f.Fz_N[i] * peak_scale;
+    const double peak_y = p.lateral.D_N * f.Fz_N[i] * peak_scale;
+    double& Fx = f.Fx_N[i];
+    double& Fy = f.Fy_N[i];
     if (p.friction_ellipse && peak_x > 0 && peak_y > 0) {
       const double use = (Fx / peak_x) * (Fx / peak_x) + (Fy / peak_y) * (Fy / peak_y);
       if (use > 1.0) {
@@ -225,12 +238,9 @@ SevenDofModel::TireForces SevenDofModel::tire_forces(const StateVector& x, const
         Fy *= shrink;
       }
     }
-    f.Fx_N[i] = Fx;
-    f.Fy_N[i] = Fy;
-    f.Fz_N[i] = Fz;
-    f.kappa[i] = kappa;
-    f.alpha_rad[i] = alpha;
     // Eqs. 1 to 3: wheel forces rotated into body axes by the steering angle (positive left).
+    const double c = cmd.cos_steer[i];
+    const double s = cmd.sin_steer[i];
     const double fx_b = c * Fx - s * Fy;
     const double fy_b = s * Fx + c * Fy;
     Fx_body += fx_b;
@@ -274,15 +284,20 @@ SevenDofModel::StateVector SevenDofModel::derivative(const StateVector& x, const
   dx[kX] = Vx * cos_yaw - Vy * sin_yaw;
   dx[kY] = Vx * sin_yaw + Vy * cos_yaw;
   for (std::size_t i = 0; i < wheel_count_; ++i) {
-    // Eq. 4, with brake and rolling resistance as friction torques: against the direction of
-    // spin, or at standstill cancelling up to their full magnitude of the other torques.
-    const double driving = cmd.drive_torque_Nm[i] - f.Fx_N[i] * params_.wheel_radius_m;
-    const double resisting = wheel_resisting_torque_Nm(i, cmd, f);
-    const double applied =
-        friction[i] != 0 ? -friction[i] * resisting : -std::clamp(driving, -resisting, resisting);
-    dx[kOmega0 + static_cast<int>(i)] = (driving + applied) / params_.wheel_inertia_kgm2;
+    dx[kOmega0 + static_cast<int>(i)] = spin_acceleration(i, cmd, f, friction);
   }
   return dx;
+}
+
+double SevenDofModel::spin_acceleration(std::size_t i, const WheelCommand& cmd, const TireForces& f,
+                                        const FrictionDirection& friction) const {
+  // Eq. 4, with brake and rolling resistance as friction torques: against the direction of
+  // spin, or at standstill cancelling up to their full magnitude of the other torques.
+  const double driving = cmd.drive_torque_Nm[i] - f.Fx_N[i] * params_.wheel_radius_m;
+  const double resisting = wheel_resisting_torque_Nm(i, cmd, f);
+  const double applied =
+      friction[i] != 0 ? -friction[i] * resisting : -std::clamp(driving, -resisting, resisting);
+  return (driving + applied) / params_.wheel_inertia_kgm2;
 }
 
 int SevenDofModel::substeps_needed(const StateVector& x, const WheelCommand& cmd,
@@ -404,7 +419,8 @@ void SevenDofModel::update_outputs(const WheelCommand& cmd) {
   output_sin_steer_ = cmd.sin_steer;
   output_forces_valid_ = true;
   const TireForces& f = output_forces_;
-  const StateVector dx = derivative(x_, cmd, f, friction_direction(x_));
+  // Only the accelerations are needed here, not the pose rates (which need sin/cos of yaw).
+  const FrictionDirection friction = friction_direction(x_);
   VehicleOutputs& o = outputs_;
   const double r = x_[kYawRate];
   o.time_s = time_s_;
@@ -415,7 +431,7 @@ void SevenDofModel::update_outputs(const WheelCommand& cmd) {
   // Accelerometer at the IMU point: a_cg + r_dot x p + r x (r x p); no roll or pitch, so the
   // z axis reads gravity alone.
   const Eigen::Vector3d& pos = params_.imu_position_m;
-  const double yaw_acc = dx[kYawRate];
+  const double yaw_acc = f.yaw_acceleration_radps2;
   o.imu_specific_force_mps2 = Eigen::Vector3d(
       f.cg_acceleration_mps2.x() - yaw_acc * pos.y() - r * r * pos.x(),
       f.cg_acceleration_mps2.y() + yaw_acc * pos.x() - r * r * pos.y(), params_.gravity_mps2);
@@ -434,7 +450,7 @@ void SevenDofModel::update_outputs(const WheelCommand& cmd) {
     w.drive_torque_Nm = cmd.drive_torque_Nm[i];
     // The brake's part of the friction torque actually acting (signed, opposing rotation).
     const double resisting = wheel_resisting_torque_Nm(i, cmd, f);
-    const double acting = dx[kOmega0 + static_cast<int>(i)] * params_.wheel_inertia_kgm2 -
+    const double acting = spin_acceleration(i, cmd, f, friction) * params_.wheel_inertia_kgm2 -
                           (cmd.drive_torque_Nm[i] - f.Fx_N[i] * params_.wheel_radius_m);
     w.brake_torque_Nm = resisting > 0 ? acting * cmd.brake_torque_Nm[i] / resisting : 0.0;
   }

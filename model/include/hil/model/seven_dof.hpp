@@ -87,6 +87,9 @@ class SevenDofModel final : public VehicleModel {
   FrictionDirection friction_direction(const StateVector& x) const;
   StateVector derivative(const StateVector& x, const WheelCommand& cmd, const TireForces& forces,
                          const FrictionDirection& friction) const;
+  // d omega / dt of one wheel (eq. 4): the wheel part of derivative().
+  double spin_acceleration(std::size_t wheel, const WheelCommand& cmd, const TireForces& forces,
+                           const FrictionDirection& friction) const;
   double wheel_resisting_torque_Nm(std::size_t wheel, const WheelCommand& cmd,
                                    const TireForces& forces) const;
   int substeps_needed(const StateVector& x, const WheelCommand& cmd, double dt_s) const;
