@@ -169,10 +169,18 @@ void TwinTrackDynamics::derivative(const StateVector& x, const StepInputs& u,
     const double omega = x[kWheelOmega + static_cast<int>(i)];
     // Tire and spring forces act at the anchor (eq. 4); the aligning moment about
     // the earth vertical through the wheel.
-    const Eigen::Vector3d f_level(cd * tf.Fx_N - sd * tf.Fy_N, sd * tf.Fx_N + cd * tf.Fy_N, Fz);
-    const Eigen::Vector3d f_body = level.transpose() * f_level;
-    force += f_body;
-    moment += r_anchor.cross(f_body) + tf.Mz_Nm * up_body;
+    // Component by component: Eigen's packet operations on these freshly computed small
+    // vectors stall on store-to-load forwarding (same arithmetic, same order).
+    const double f_level_x = cd * tf.Fx_N - sd * tf.Fy_N;
+    const double f_level_y = sd * tf.Fx_N + cd * tf.Fy_N;
+    double f_body[3];  // level^T f_level
+    for (int k = 0; k < 3; ++k) {
+      f_body[k] = level(0, k) * f_level_x + level(1, k) * f_level_y + level(2, k) * Fz;
+      force[k] += f_body[k];
+    }
+    moment.x() += (r_anchor.y() * f_body[2] - r_anchor.z() * f_body[1]) + tf.Mz_Nm * up_body.x();
+    moment.y() += (r_anchor.z() * f_body[0] - r_anchor.x() * f_body[2]) + tf.Mz_Nm * up_body.y();
+    moment.z() += (r_anchor.x() * f_body[1] - r_anchor.y() * f_body[0]) + tf.Mz_Nm * up_body.z();
 
     // Wheel spin (eq. 20) with the resisting torque (brake + rolling resistance) as
     // Coulomb friction with stiction.
