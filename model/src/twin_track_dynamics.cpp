@@ -110,9 +110,14 @@ void TwinTrackDynamics::derivative(const StateVector& x, const StepInputs& u,
     const Eigen::Vector3d& r_anchor = anchor_[i];
     // Suspension (eq. 5): spring length from the anchor height above the wheel
     // centre, which rides at z = r on a flat road; acting along earth z.
+    // The small vectors component by component, as in the force sums below.
     const double spring_length = x[kPosition + 2] + up_body.dot(r_anchor) - r;
-    const Eigen::Vector3d anchor_velocity = v + w.cross(r_anchor);
-    const double spring_length_rate = up_body.dot(anchor_velocity);
+    const double anchor_velocity[3] = {v.x() + (w.y() * r_anchor.z() - w.z() * r_anchor.y()),
+                                       v.y() + (w.z() * r_anchor.x() - w.x() * r_anchor.z()),
+                                       v.z() + (w.x() * r_anchor.y() - w.y() * r_anchor.x())};
+    const double spring_length_rate = up_body.x() * anchor_velocity[0] +
+                                      up_body.y() * anchor_velocity[1] +
+                                      up_body.z() * anchor_velocity[2];
     const double compression = p_.spring_free_length_m - spring_length;
     double Fz = 0.0;
     if (compression > 0.0) {
@@ -120,12 +125,19 @@ void TwinTrackDynamics::derivative(const StateVector& x, const StepInputs& u,
     }
     // Wheel centre (eqs. 9, 10) and its velocity in wheel axes (eq. 8): wheel axes are
     // level, heading psi + delta (eq. 1).
-    const Eigen::Vector3d r_wheel = r_anchor - spring_length * up_body;
-    const Eigen::Vector3d v_wheel = v + w.cross(r_wheel) - spring_length_rate * up_body;
-    const Eigen::Vector2d v_level = level.topRows<2>() * v_wheel;
+    double r_wheel[3];
+    for (int k = 0; k < 3; ++k) r_wheel[k] = r_anchor[k] - spring_length * up_body[k];
+    const double v_wheel[3] = {
+        v.x() + (w.y() * r_wheel[2] - w.z() * r_wheel[1]) - spring_length_rate * up_body.x(),
+        v.y() + (w.z() * r_wheel[0] - w.x() * r_wheel[2]) - spring_length_rate * up_body.y(),
+        v.z() + (w.x() * r_wheel[1] - w.y() * r_wheel[0]) - spring_length_rate * up_body.z()};
+    double v_level[2];  // the top two rows of level times v_wheel
+    for (int k = 0; k < 2; ++k) {
+      v_level[k] = level(k, 0) * v_wheel[0] + level(k, 1) * v_wheel[1] + level(k, 2) * v_wheel[2];
+    }
     const double cd = u.cos_steer[i], sd = u.sin_steer[i];
-    const double Vx = cd * v_level.x() + sd * v_level.y();
-    const double Vy = -sd * v_level.x() + cd * v_level.y();
+    const double Vx = cd * v_level[0] + sd * v_level[1];
+    const double Vy = -sd * v_level[0] + cd * v_level[1];
 
     // Slips (eqs. 6, 7, ISO-W signs) through first-order relaxation: the deflection
     // u follows du/dt = slip velocity - Vref u / sigma, so that at steady state
