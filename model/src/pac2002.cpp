@@ -146,23 +146,20 @@ Pac2002Tire::Pac2002Tire(const Pac2002Parameters& parameters, std::string name)
   }
 }
 
-TireForces Pac2002Tire::evaluate(const TireInput& in) const { return compute(in, false).forces; }
+namespace {
 
-Pac2002Details Pac2002Tire::evaluate_details(const TireInput& in) const {
-  return compute(in, true);
-}
-
-Pac2002Details Pac2002Tire::compute(const TireInput& in, bool with_pure_moment) const {
+// The whole evaluation. Internal and instantiated once per use, so that it is inlined into
+// evaluate(), where the details other than the forces are dead and cost nothing.
+template <bool kWithPureMoment>
+Pac2002Details compute(const Pac2002Parameters& p, const Pac2002Quotients& q, const TireInput& in) {
   Pac2002Details d;
   if (!all_finite(in) || in.Fz_N <= 0.0) return d;  // wheel in the air or bad input
-  const Pac2002Parameters& p = p_;
   const ClampedInput c = clamp_inputs(p, in);
   const double Fz = c.Fz_N;
   const double kappa = c.kappa;
   const double alpha = c.alpha_rad;
   const double gamma = c.gamma_rad;
   const double R0 = p.UNLOADED_RADIUS;
-  const Pac2002Quotients& q = q_;
   const double dfz = load_increment(p, q, Fz);
   const double lmux = p.LMUX * c.mu_road;  // road friction scales the peak friction
   const double lmuy = p.LMUY * c.mu_road;
@@ -225,7 +222,7 @@ Pac2002Details Pac2002Tire::compute(const TireInput& in, bool with_pure_moment) 
       Fz * ((p.QDZ6 + p.QDZ7 * dfz) * p.LRES + (p.QDZ8 + p.QDZ9 * dfz) * gamma_z) * R0 * lmuy;
   // The pure moment is not part of the combined result: only for the details.
   double Mz0 = 0.0;
-  if (with_pure_moment) {
+  if constexpr (kWithPureMoment) {
     const double t0 = Dt * std::cos(magic_angle(Bt, Ct, Et, alpha_t)) * cos_alpha;
     Mz0 = -t0 * Fy0 + Dr * cos_atan(Br * alpha_r) * cos_alpha;
   }
@@ -307,6 +304,16 @@ Pac2002Details Pac2002Tire::compute(const TireInput& in, bool with_pure_moment) 
   const TireForces& f = d.forces;
   if (!std::isfinite(f.Fx_N + f.Fy_N + f.Mz_Nm + f.Mx_Nm + f.My_Nm)) d.forces = TireForces{};
   return d;
+}
+
+}  // namespace
+
+TireForces Pac2002Tire::evaluate(const TireInput& in) const {
+  return compute<false>(p_, q_, in).forces;
+}
+
+Pac2002Details Pac2002Tire::evaluate_details(const TireInput& in) const {
+  return compute<true>(p_, q_, in);
 }
 
 double Pac2002Tire::longitudinal_stiffness_N(double Fz_N) const {

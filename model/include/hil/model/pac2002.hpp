@@ -74,8 +74,6 @@ class Pac2002Tire final : public TireModel {
   const Pac2002Parameters& parameters() const { return p_; }
 
  private:
-  Pac2002Details compute(const TireInput& in, bool with_pure_moment) const;
-
   Pac2002Parameters p_;
   Pac2002Quotients q_;
   std::string name_;
