@@ -195,6 +195,8 @@ SevenDofModel::TireForces SevenDofModel::tire_forces(const StateVector& x, const
   // the independent wheels' transcendental calls can overlap, and few values stay live
   // across them. The arithmetic is that of one pass per wheel.
   PerWheel vy_over_vx{};
+  PerWheel peak_x{};  // D of eqs. 14, 15 at the wheel's load
+  PerWheel peak_y{};
   for (std::size_t i = 0; i < wheel_count_; ++i) {
     // Eqs. 11 to 13: quasi-static load from the previous sub-step's mean acceleration.
     f.Fz_N[i] =
@@ -213,25 +215,23 @@ SevenDofModel::TireForces SevenDofModel::tire_forces(const StateVector& x, const
     f.kappa[i] =
         (rim_speed - vx_w) / std::max({std::abs(rim_speed), std::abs(vx_w), p.low_speed_mps});
     vy_over_vx[i] = vy_w / std::max(std::abs(vx_w), p.low_speed_mps);
+    peak_x[i] = p.longitudinal.D_N * f.Fz_N[i] * peak_scale;
+    peak_y[i] = p.lateral.D_N * f.Fz_N[i] * peak_scale;
   }
   // Eqs. 8 to 10 with one restoring sign (ISO-W): alpha > 0 when the patch slides right.
   for (std::size_t i = 0; i < wheel_count_; ++i) f.alpha_rad[i] = -std::atan(vy_over_vx[i]);
   for (std::size_t i = 0; i < wheel_count_; ++i) {
-    f.Fx_N[i] = magic_formula(p.longitudinal, p.longitudinal.D_N * f.Fz_N[i] * peak_scale,
-                              f.kappa[i]);  // eq. 14
-    f.Fy_N[i] =
-        magic_formula(p.lateral, p.lateral.D_N * f.Fz_N[i] * peak_scale, f.alpha_rad[i]);  // eq. 15
+    f.Fx_N[i] = magic_formula(p.longitudinal, peak_x[i], f.kappa[i]);  // eq. 14
+    f.Fy_N[i] = magic_formula(p.lateral, peak_y[i], f.alpha_rad[i]);   // eq. 15
   }
   double Fx_body = 0.0;
   double Fy_body = 0.0;
   double Mz = 0.0;
   for (std::size_t i = 0; i < wheel_count_; ++i) {
-    const double peak_x = p.longitudinal.D_N * f.Fz_N[i] * peak_scale;
-    const double peak_y = p.lateral.D_N * f.Fz_N[i] * peak_scale;
     double& Fx = f.Fx_N[i];
     double& Fy = f.Fy_N[i];
-    if (p.friction_ellipse && peak_x > 0 && peak_y > 0) {
-      const double use = (Fx / peak_x) * (Fx / peak_x) + (Fy / peak_y) * (Fy / peak_y);
+    if (p.friction_ellipse && peak_x[i] > 0 && peak_y[i] > 0) {
+      const double use = (Fx / peak_x[i]) * (Fx / peak_x[i]) + (Fy / peak_y[i]) * (Fy / peak_y[i]);
       if (use > 1.0) {
         const double shrink = 1.0 / std::sqrt(use);
         Fx *= shrink;
