@@ -237,11 +237,12 @@ Pac2002Details compute(const Pac2002Parameters& p, const Pac2002Quotients& q, co
   const double Fx = Gxa * Fx0;
 
   // Combined slip: Fy weighted by kappa, plus the kappa-induced side force.
-  const double DVyk =
-      mu_y * Fz * (p.RVY1 + p.RVY2 * dfz + p.RVY3 * gamma) * cos_atan(p.RVY4 * alpha_star);
-  // Most files have no kappa-induced side force (RVY1..3 = 0): skip its trigonometry.
-  const double SVyk =
-      DVyk == 0.0 ? 0.0 : DVyk * std::sin(p.RVY5 * std::atan(p.RVY6 * kappa)) * p.LVYKA;
+  // DVyk = DVyk_load cos(atan(RVY4 alpha*)). Most files have no kappa-induced side force
+  // (RVY1..3 = 0): then skip its square root, division and trigonometry (zero either way).
+  const double DVyk_load = mu_y * Fz * (p.RVY1 + p.RVY2 * dfz + p.RVY3 * gamma);
+  const double SVyk = DVyk_load == 0.0 ? 0.0
+                                       : DVyk_load * cos_atan(p.RVY4 * alpha_star) *
+                                             std::sin(p.RVY5 * std::atan(p.RVY6 * kappa)) * p.LVYKA;
   const double SHyk = p.RHY1 + p.RHY2 * dfz;
   const double Eyk = curvature(p.REY1 + p.REY2 * dfz);
   const double Cyk = p.RCY1;
