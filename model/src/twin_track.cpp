@@ -123,8 +123,16 @@ void TwinTrackModel::Impl::substep(const VehicleInputs& in, double h, double wei
     const double change = std::clamp(target - steer_applied_rad[i], -max_change, max_change);
     if (change != 0.0) {
       steer_applied_rad[i] += change;
-      step_inputs.cos_steer[i] = std::cos(steer_applied_rad[i]);
-      step_inputs.sin_steer[i] = std::sin(steer_applied_rad[i]);
+      const double angle = steer_applied_rad[i];
+      // cos_steer, sin_steer always belong to steer_applied_rad: the other front wheel's
+      // are reused at the same angle. The local angle lets the compiler make one sincos.
+      if (i % 2 == 1 && angle == steer_applied_rad[i - 1]) {
+        step_inputs.cos_steer[i] = step_inputs.cos_steer[i - 1];
+        step_inputs.sin_steer[i] = step_inputs.sin_steer[i - 1];
+      } else {
+        step_inputs.cos_steer[i] = std::cos(angle);
+        step_inputs.sin_steer[i] = std::sin(angle);
+      }
     }
   }
   PerWheel omega{};
