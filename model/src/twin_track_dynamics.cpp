@@ -98,17 +98,26 @@ void TwinTrackDynamics::derivative(const StateVector& x, const StepInputs& u,
   const Eigen::Vector3d up_body = level.row(2).transpose();  // earth z in body axes
 
   const double r = p_.wheel_radius_m;
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();
-  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
   const auto& tt = p_.tire_transient;
 
+  // Three passes over the wheels: kinematics and slips, then the transcendental calls
+  // (slip angles and tires) back to back, then forces and wheel spin. Grouping the calls
+  // keeps few values live across them (no register spills per call) and lets the CPU
+  // overlap the independent wheels; the arithmetic is that of one pass.
+  std::array<TireInput, kWheelCount> tire_in;
+  PerWheel tan_alpha{};
   for (std::size_t i = 0; i < kWheelCount; ++i) {
     const Eigen::Vector3d& r_anchor = anchor_[i];
     // Suspension (eq. 5): spring length from the anchor height above the wheel
     // centre, which rides at z = r on a flat road; acting along earth z.
+    // The small vectors component by component, as in the force sums below.
     const double spring_length = x[kPosition + 2] + up_body.dot(r_anchor) - r;
-    const Eigen::Vector3d anchor_velocity = v + w.cross(r_anchor);
-    const double spring_length_rate = up_body.dot(anchor_velocity);
+    const double anchor_velocity[3] = {v.x() + (w.y() * r_anchor.z() - w.z() * r_anchor.y()),
+                                       v.y() + (w.z() * r_anchor.x() - w.x() * r_anchor.z()),
+                                       v.z() + (w.x() * r_anchor.y() - w.y() * r_anchor.x())};
+    const double spring_length_rate = up_body.x() * anchor_velocity[0] +
+                                      up_body.y() * anchor_velocity[1] +
+                                      up_body.z() * anchor_velocity[2];
     const double compression = p_.spring_free_length_m - spring_length;
     double Fz = 0.0;
     if (compression > 0.0) {
@@ -116,12 +125,19 @@ void TwinTrackDynamics::derivative(const StateVector& x, const StepInputs& u,
     }
     // Wheel centre (eqs. 9, 10) and its velocity in wheel axes (eq. 8): wheel axes are
     // level, heading psi + delta (eq. 1).
-    const Eigen::Vector3d r_wheel = r_anchor - spring_length * up_body;
-    const Eigen::Vector3d v_wheel = v + w.cross(r_wheel) - spring_length_rate * up_body;
-    const Eigen::Vector2d v_level = level.topRows<2>() * v_wheel;
+    double r_wheel[3];
+    for (int k = 0; k < 3; ++k) r_wheel[k] = r_anchor[k] - spring_length * up_body[k];
+    const double v_wheel[3] = {
+        v.x() + (w.y() * r_wheel[2] - w.z() * r_wheel[1]) - spring_length_rate * up_body.x(),
+        v.y() + (w.z() * r_wheel[0] - w.x() * r_wheel[2]) - spring_length_rate * up_body.y(),
+        v.z() + (w.x() * r_wheel[1] - w.y() * r_wheel[0]) - spring_length_rate * up_body.z()};
+    double v_level[2];  // the top two rows of level times v_wheel
+    for (int k = 0; k < 2; ++k) {
+      v_level[k] = level(k, 0) * v_wheel[0] + level(k, 1) * v_wheel[1] + level(k, 2) * v_wheel[2];
+    }
     const double cd = u.cos_steer[i], sd = u.sin_steer[i];
-    const double Vx = cd * v_level.x() + sd * v_level.y();
-    const double Vy = -sd * v_level.x() + cd * v_level.y();
+    const double Vx = cd * v_level[0] + sd * v_level[1];
+    const double Vy = -sd * v_level[0] + cd * v_level[1];
 
     // Slips (eqs. 6, 7, ISO-W signs) through first-order relaxation: the deflection
     // u follows du/dt = slip velocity - Vref u / sigma, so that at steady state
@@ -139,27 +155,44 @@ void TwinTrackDynamics::derivative(const StateVector& x, const StepInputs& u,
     ev.reference_speed_y_mps[i] = Vref_y;
     dx[kDeflectionX + static_cast<int>(i)] = dux;
     dx[kDeflectionY + static_cast<int>(i)] = duy;
-    const double kappa =
-        ux / tt.relaxation_length_x_m +
-        tt.low_speed_damping_x_s_per_m * low_speed_weight(Vref_x, tt.fade_speed_mps) * dux;
-    const double tan_alpha =
-        uy / tt.relaxation_length_y_m +
-        tt.low_speed_damping_y_s_per_m * low_speed_weight(Vref_y, tt.fade_speed_mps) * duy;
-    TireInput tire_in;
-    tire_in.Fz_N = Fz;
-    tire_in.kappa = kappa;
-    tire_in.alpha_rad = std::atan(tan_alpha);
-    tire_in.Vx_mps = Vx;
-    tire_in.road_friction = u.road_friction;
-    tire_in.transient_slip = true;  // the relaxation states: defined at standstill
-    const TireForces tf = tires_[i]->evaluate(tire_in);
+    TireInput& in = tire_in[i];
+    in.Fz_N = Fz;
+    in.kappa = ux / tt.relaxation_length_x_m +
+               tt.low_speed_damping_x_s_per_m * low_speed_weight(Vref_x, tt.fade_speed_mps) * dux;
+    tan_alpha[i] = uy / tt.relaxation_length_y_m + tt.low_speed_damping_y_s_per_m *
+                                                       low_speed_weight(Vref_y, tt.fade_speed_mps) *
+                                                       duy;
+    in.Vx_mps = Vx;
+    in.road_friction = u.road_friction;
+    in.transient_slip = true;  // the relaxation states: defined at standstill
+  }
 
+  std::array<TireForces, kWheelCount> tire_forces;
+  for (std::size_t i = 0; i < kWheelCount; ++i) tire_in[i].alpha_rad = std::atan(tan_alpha[i]);
+  for (std::size_t i = 0; i < kWheelCount; ++i) tire_forces[i] = tires_[i]->evaluate(tire_in[i]);
+
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < kWheelCount; ++i) {
+    const Eigen::Vector3d& r_anchor = anchor_[i];
+    const TireForces& tf = tire_forces[i];
+    const double Fz = tire_in[i].Fz_N;
+    const double cd = u.cos_steer[i], sd = u.sin_steer[i];
+    const double omega = x[kWheelOmega + static_cast<int>(i)];
     // Tire and spring forces act at the anchor (eq. 4); the aligning moment about
     // the earth vertical through the wheel.
-    const Eigen::Vector3d f_level(cd * tf.Fx_N - sd * tf.Fy_N, sd * tf.Fx_N + cd * tf.Fy_N, Fz);
-    const Eigen::Vector3d f_body = level.transpose() * f_level;
-    force += f_body;
-    moment += r_anchor.cross(f_body) + tf.Mz_Nm * up_body;
+    // Component by component: Eigen's packet operations on these freshly computed small
+    // vectors stall on store-to-load forwarding (same arithmetic, same order).
+    const double f_level_x = cd * tf.Fx_N - sd * tf.Fy_N;
+    const double f_level_y = sd * tf.Fx_N + cd * tf.Fy_N;
+    double f_body[3];  // level^T f_level
+    for (int k = 0; k < 3; ++k) {
+      f_body[k] = level(0, k) * f_level_x + level(1, k) * f_level_y + level(2, k) * Fz;
+      force[k] += f_body[k];
+    }
+    moment.x() += (r_anchor.y() * f_body[2] - r_anchor.z() * f_body[1]) + tf.Mz_Nm * up_body.x();
+    moment.y() += (r_anchor.z() * f_body[0] - r_anchor.x() * f_body[2]) + tf.Mz_Nm * up_body.y();
+    moment.z() += (r_anchor.x() * f_body[1] - r_anchor.y() * f_body[0]) + tf.Mz_Nm * up_body.z();
 
     // Wheel spin (eq. 20) with the resisting torque (brake + rolling resistance) as
     // Coulomb friction with stiction.
@@ -189,8 +222,8 @@ void TwinTrackDynamics::derivative(const StateVector& x, const StepInputs& u,
     WheelOutputs& wo = ev.wheel[i];
     wo.omega_radps = omega;
     wo.speed_mps = omega * r;
-    wo.slip_ratio = kappa;
-    wo.slip_angle_rad = tire_in.alpha_rad;
+    wo.slip_ratio = tire_in[i].kappa;
+    wo.slip_angle_rad = tire_in[i].alpha_rad;
     wo.Fz_N = Fz;
     wo.Fx_N = tf.Fx_N;
     wo.Fy_N = tf.Fy_N;
