@@ -4,7 +4,8 @@ if(NOT TARGET hil_ecu_core)
   message(STATUS "tests/ecu: hil_ecu_core not built, no tests")
   return()
 endif()
-hil_gtest(NAME test_ecu_controllers SOURCES test_controllers.cpp LIBS hil_ecu_core)
+hil_gtest(NAME test_ecu_controllers SOURCES test_controllers.cpp test_traction_with_model.cpp
+          LIBS hil_ecu_core)
 hil_gtest(NAME test_ecu_faults_and_stats SOURCES test_faults_and_stats.cpp
           LIBS hil_ecu_core hil_latency_core)
 hil_gtest(NAME test_ecu_link SOURCES test_ecu_link.cpp LIBS hil_ecu_core)

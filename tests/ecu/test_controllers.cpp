@@ -135,22 +135,25 @@ struct QuarterCarOnIce {
 };
 
 // The loop as it runs over CAN: hil-sim sends wheel speeds every 10 ms, the ECU
-// sees them 2 ms later and holds them, and its torque frame goes out every 10 ms,
-// applied by the model until the next one. Gains tuned on slip itself cycled here
-// between zero and full torque (1 ms feedback hid it).
+// sees them `seen_at` ms later and holds them, and its torque frame goes out every
+// 10 ms (at 5 ms in the cycle), applied by the model until the next one: 5 to 15 ms
+// from a sample to its torque, depending on the phases. A PI on slip itself cycled
+// here between zero and full torque (max slip 0.56; 1 ms feedback hid it). The
+// phase-sensitive limit cycle of three times the gains does not show on this plant,
+// only on the simulator's own: test_traction_with_model.cpp.
 TEST(TractionController, LimitsSlipOfAFullTorqueLaunchOnIceThroughTheBusCycles) {
-  const auto launch = [](bool with_tc) {
+  const auto launch = [](bool with_tc, int seen_at) {
     QuarterCarOnIce car;
     TractionController tc({.layout = DriveLayout::kRear, .slip_target = 0.1});
     double max_slip_late = 0.0, applied_torque = 0.0;
     double seen_v = 0.0, seen_wheel = 0.0, sampled_v = 0.0, sampled_wheel = 0.0;
     const double dt = 0.001;
-    for (int step = 0; step < 3000; ++step) {
+    for (int step = 0; step < 6000; ++step) {
       if (step % 10 == 0) {  // SIM_WheelSpeeds encoded
         sampled_v = car.v;
         sampled_wheel = car.omega * QuarterCarOnIce::kRadius;
       }
-      if (step % 10 == 2) {  // ... and received by the ECU
+      if (step % 10 == seen_at) {  // ... and received by the ECU
         seen_v = sampled_v;
         seen_wheel = sampled_wheel;
       }
@@ -158,15 +161,17 @@ TEST(TractionController, LimitsSlipOfAFullTorqueLaunchOnIceThroughTheBusCycles) 
       if (with_tc) torque = tc.update(torque, {seen_v, seen_v, seen_wheel, seen_v}, dt);
       if (step % 10 == 5) applied_torque = torque[kRL];  // ECU_TorqueCmd sent and applied
       car.step(applied_torque, dt);
-      if (step > 1000) max_slip_late = std::max(max_slip_late, car.slip());
+      if (step > 2000) max_slip_late = std::max(max_slip_late, car.slip());
     }
     return std::pair{max_slip_late, car.v};
   };
-  const auto [slip_without, v_without] = launch(false);
-  const auto [slip_with, v_with] = launch(true);
+  const auto [slip_without, v_without] = launch(false, 0);
   EXPECT_GT(slip_without, 1.0);  // the wheel spins up
-  EXPECT_LT(slip_with, 0.2);     // held near the 0.1 target
-  EXPECT_GT(v_with, v_without);  // peak friction beats sliding friction
+  for (const int seen_at : {0, 2, 4, 6, 8, 9}) {
+    const auto [slip_with, v_with] = launch(true, seen_at);
+    EXPECT_LT(slip_with, 0.2) << "seen at " << seen_at;     // held near the 0.1 target
+    EXPECT_GT(v_with, v_without) << "seen at " << seen_at;  // peak friction beats sliding
+  }
 }
 
 }  // namespace

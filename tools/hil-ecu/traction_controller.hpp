@@ -18,11 +18,13 @@ namespace hil::ecu {
 struct TractionControllerConfig {
   DriveLayout layout = DriveLayout::kRear;
   double slip_target = 0.10;  // slip above which torque is reduced
-  // Tuned for the wheel-speed frames' 10 ms cycle (plus up to one cycle of delay) and
-  // a road wheel of r^2 / J ~ 0.1 m^2/(kg m^2): crossover ~30 rad/s, integral zero at
-  // ~7 rad/s, well inside the pi / (2 * 20 ms) ~ 80 rad/s the delay allows.
-  double kp_Nm_per_mps = 300.0;          // torque reduction per m/s of wheel speed above target
-  double ki_Nm_per_m = 2000.0;           // per m/s-second above target
+  // Tuned for the 10 ms wheel-speed and torque frames, whose phases make 5 to 15 ms
+  // from a wheel-speed sample to the torque it causes (plus both holds), and a road
+  // wheel of r^2 / J ~ 0.1 m^2/(kg m^2): crossover ~10 rad/s, integral zero at ~5 rad/s.
+  // Three times these gains cycle between zero and full torque at the worst phase
+  // (measured with the twin-track model on a 0.3 road).
+  double kp_Nm_per_mps = 100.0;          // torque reduction per m/s of wheel speed above target
+  double ki_Nm_per_m = 500.0;            // per m/s-second above target
   double min_reference_speed_mps = 1.0;  // below this, slip is referred to this speed
 };
 
