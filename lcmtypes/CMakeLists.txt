@@ -48,6 +48,7 @@ if(LCM_JAR AND JAVAC AND JAR_TOOL)
     VERBATIM)
   add_custom_target(hil_lcmtypes_jar ALL DEPENDS ${HIL_LCM_JAR})
   install(FILES ${HIL_LCM_JAR} DESTINATION ${CMAKE_INSTALL_DATADIR}/java)
+  set(HIL_LCM_JAR ${HIL_LCM_JAR} PARENT_SCOPE)  # for tools/hil-spy
 else()
   message(STATUS "lcmtypes: liblcm-java or a JDK missing, no jar for lcm-spy")
 endif()
