@@ -9,6 +9,7 @@
 set -euo pipefail
 spy=$1 publisher=$2 probe_jar=$3 out=$4
 url='udpm://239.255.76.67:7667?ttl=0'  # hil-sim's and hil-spy's default
+record_url='udpm://239.255.76.67:7668?ttl=0'
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 # A private network namespace with multicast over lo only: the default URL is
@@ -35,30 +36,31 @@ trap cleanup EXIT
 
 say() { printf '%s: %s\n' "$(date +%T.%N | cut -c1-12)" "$*"; }
 
-say "record 2 s of HIL_STATE at 100 Hz with lcm-logger"
-chrt -f 1 lcm-logger -f --lcm-url="$url&recv_buf_size=4194304" "$out/run.lcmlog" \
-  >"$out/lcm-logger.log" 2>&1 &
-logger_pid=$!
-sleep 0.5  # lcm-logger subscribes before the first state
-"$publisher" "$url" 2 10 >"$out/publisher.log" 2>&1 || fail "publisher: $(cat "$out/publisher.log")"
-kill -INT "$logger_pid"
-wait "$logger_pid" || true
-[ -s "$out/run.lcmlog" ] || fail "lcm-logger recorded nothing"
-
 say "Xvfb"
 exec 3>"$out/display"
-Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp >"$out/xvfb.log" 2>&1 &
+Xvfb -displayfd 3 -screen 0 1600x1200x24 -nolisten tcp >"$out/xvfb.log" 2>&1 &
 pids+=("$!")
 exec 3>&-
 for _ in $(seq 100); do [ -s "$out/display" ] && break; sleep 0.1; done
 [ -s "$out/display" ] || fail "Xvfb did not start: $(cat "$out/xvfb.log")"
 export DISPLAY=:$(head -n1 "$out/display")
 
-say "hil-spy on $DISPLAY, lcm-logplayer replaying in a loop"
+say "hil-spy on $DISPLAY"
 probe=$out/probe.txt
 JAVA_TOOL_OPTIONS="-javaagent:$probe_jar=$probe" "$spy" >"$out/hil-spy.log" 2>&1 &
 spy_pid=$!
 pids+=("$spy_pid")
+say "record 2 s of HIL_STATE at 100 Hz with lcm-logger (on another port: the spy hears only the replay)"
+chrt -f 1 lcm-logger -f --lcm-url="$record_url&recv_buf_size=4194304" "$out/run.lcmlog" \
+  >"$out/lcm-logger.log" 2>&1 &
+logger_pid=$!
+sleep 0.5  # lcm-logger subscribes before the first state
+"$publisher" "$record_url" 2 10 >"$out/publisher.log" 2>&1 || fail "publisher: $(cat "$out/publisher.log")"
+kill -INT "$logger_pid"
+wait "$logger_pid" || true
+[ -s "$out/run.lcmlog" ] || fail "lcm-logger recorded nothing"
+
+say "lcm-logplayer replaying it in a loop"
 # Its own session, so that the loop and its lcm-logplayer are killed together.
 setsid bash -c "while :; do lcm-logplayer --lcm-url='$url' '$out/run.lcmlog'; done" \
   >"$out/lcm-logplayer.log" 2>&1 &
@@ -70,6 +72,10 @@ wait_for() {
   local what=$1 program=$2 found
   for _ in $(seq 300); do
     kill -0 "$spy_pid" 2>/dev/null || fail "hil-spy exited: $(cat "$out/hil-spy.log")"
+    if grep -q 'Exception in thread' "$out/hil-spy.log"; then
+      cat "$out/hil-spy.log" >&2
+      fail "hil-spy threw while waiting for $what"
+    fi
     if [ -s "$probe" ] && found=$(awk -F'\t' "$program" "$probe") && [ -n "$found" ]; then
       printf '%s\n' "$found"
       return 0
@@ -83,6 +89,12 @@ wait_for() {
 screenshot() {
   xwd -root -silent | "$convert" xwd:- "png:$out/$1" || fail "screenshot $1 failed"
   say "screenshot $out/$1"
+}
+# place TITLE_REGEX X Y: moves the windows xdotool finds by that name.
+place() {
+  local ids
+  ids=$(xdotool search --name "$1") || fail "xdotool finds no window named $1"
+  for id in $ids; do xdotool windowmove "$id" "$2" "$3"; done
 }
 # Window geometry "X Y W H" of the window titled $1 in the probe's dump.
 window_geometry() { awk -F'\t' -v t="$1" '$1 == "window" && $2 == t { print $3, $4, $5, $6; exit }' "$probe"; }
@@ -109,14 +121,20 @@ IFS=$'\t' read -r _ _ _ _ stats_type _ _ _ _ _ stats_undecodable <<<"$stats"
 say "double-click HIL_STATE at $x,$y"
 xdotool mousemove "$x" "$y" click --repeat 2 --delay 100 1
 wait_for "the HIL_STATE viewer window" '$1 == "window" && $2 == "HIL_STATE" { print; exit }' >/dev/null
-xdotool search --name '^HIL_STATE$' >/dev/null || fail "xdotool finds no HIL_STATE window"
-field=$(wait_for "the viewer's sim_time_s row" '$1 == "field" && $2 == "sim_time_s" { print; exit }')
+# There is no window manager: every window opens at 0,0. Side by side, one
+# screenshot shows them all.
+place "^HIL_STATE\$" 800 0
+wait_for "the viewer at 800,0" '$1 == "window" && $2 == "HIL_STATE" && $3 == 800 { print; exit }' >/dev/null
+field=$(wait_for "the viewer's sim_time_s row" '$1 == "field" && $2 == "sim_time_s" && $3 > 800 { print; exit }')
+sleep 0.5  # the sparklines get a few points
+screenshot viewer.png
 IFS=$'\t' read -r _ name fx fy <<<"$field"
 
 say "click $name at $fx,$fy"
 xdotool mousemove "$fx" "$fy" click 1
 wait_for "a chart window of $name" "\$1 == \"window\" && \$2 == \"$name\" { print; exit }" >/dev/null
-xdotool search --name "^$name\$" >/dev/null || fail "xdotool finds no $name window"
+place "^$name\$" 0 600
+wait_for "the chart at 0,600" "\$1 == \"window\" && \$2 == \"$name\" && \$4 == 600 { print; exit }" >/dev/null
 sleep 1.5  # the chart fills with the replay
 screenshot chart.png
 read -r cx cy cw ch <<<"$(window_geometry "$name")"
@@ -128,7 +146,8 @@ import sys
 from PIL import Image
 path, x, y, w, h = sys.argv[1], *map(int, sys.argv[2:])
 chart = Image.open(path).convert("RGB").crop((x, y, x + w, y + h))
-coloured = sum(1 for r, g, b in chart.getdata() if max(r, g, b) - min(r, g, b) > 100)
+saturation = chart.convert("HSV").getchannel("S").histogram()
+coloured = sum(saturation[128:])
 print(f"chart window {w}x{h} at {x},{y}: {coloured} trace pixels")
 sys.exit(0 if coloured > 1000 else 1)
 EOF
