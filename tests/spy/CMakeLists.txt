@@ -29,3 +29,9 @@ add_test(NAME hil_spy_xvfb
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(hil_spy_xvfb PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 120
   ENVIRONMENT "HIL_CONVERT=${IMAGEMAGICK_CONVERT}")
+
+# The launcher's command line and the installed copy's jar lookup, no display needed.
+add_test(NAME hil_spy_cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_spy_cli.sh ${PROJECT_BINARY_DIR}/tools/hil-spy/hil-spy
+          ${PROJECT_BINARY_DIR}/tools/hil-spy/install/hil-spy ${HIL_LCM_JAR})
+set_tests_properties(hil_spy_cli PROPERTIES LABELS unit)
