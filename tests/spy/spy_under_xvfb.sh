@@ -54,6 +54,7 @@ say "record 2 s of HIL_STATE at 100 Hz with lcm-logger (on another port: the spy
 chrt -f 1 lcm-logger -f --lcm-url="$record_url&recv_buf_size=4194304" "$out/run.lcmlog" \
   >"$out/lcm-logger.log" 2>&1 &
 logger_pid=$!
+pids+=("$logger_pid")
 sleep 0.5  # lcm-logger subscribes before the first state
 "$publisher" "$record_url" 2 10 >"$out/publisher.log" 2>&1 || fail "publisher: $(cat "$out/publisher.log")"
 kill -INT "$logger_pid"
