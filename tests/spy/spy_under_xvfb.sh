@@ -6,6 +6,7 @@
 # and chart windows (the probe and xdotool), the chart's pixels (screenshot), and
 # no Java exception. Screenshots and logs stay in ARTIFACTS.
 # Usage: spy_under_xvfb.sh HIL_SPY PUBLISH_STATES PROBE_JAR ARTIFACTS
+# shellcheck disable=SC2016  # the awk programs are in single quotes on purpose
 set -euo pipefail
 spy=$1 publisher=$2 probe_jar=$3 out=$4
 url='udpm://239.255.76.67:7667?ttl=0'  # hil-sim's and hil-spy's default
@@ -43,7 +44,8 @@ pids+=("$!")
 exec 3>&-
 for _ in $(seq 100); do [ -s "$out/display" ] && break; sleep 0.1; done
 [ -s "$out/display" ] || fail "Xvfb did not start: $(cat "$out/xvfb.log")"
-export DISPLAY=:$(head -n1 "$out/display")
+DISPLAY=:$(head -n1 "$out/display")
+export DISPLAY
 
 say "hil-spy on $DISPLAY"
 probe=$out/probe.txt

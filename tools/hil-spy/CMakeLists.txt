@@ -29,6 +29,6 @@ configure_file(hil-spy.in ${CMAKE_CURRENT_BINARY_DIR}/hil-spy @ONLY ${permission
 
 file(RELATIVE_PATH bin_to_jar ${CMAKE_INSTALL_FULL_BINDIR}
      ${CMAKE_INSTALL_FULL_DATADIR}/java/hil_lcmtypes.jar)
-set(HIL_SPY_TYPES_JAR "\${here}/${bin_to_jar}")
+set(HIL_SPY_TYPES_JAR "$(dirname \"$(readlink -f \"$0\")\")/${bin_to_jar}")
 configure_file(hil-spy.in ${CMAKE_CURRENT_BINARY_DIR}/install/hil-spy @ONLY ${permissions})
 install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/install/hil-spy DESTINATION ${CMAKE_INSTALL_BINDIR})
