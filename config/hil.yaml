@@ -29,7 +29,11 @@ fallback:                            # what an input does while its message is i
 
 inputs:                              # ECU -> SIM; bit i of InputsTimedOut is inputs[i]
   - message: ECU_TorqueCmd
-    # timeout_ms: 30                 # default: 3 cycle times (GenMsgCycleTime)
+    # timeout_ms: 35                 # default: 3.5 cycle times (GenMsgCycleTime): two
+                                     # lost frames, and the next up to half a cycle late
+    # max_counter_jump 3: two lost frames between two received ones are no error.
+    # sync_frames (default 1): after the first frame, a timeout or a jump, frames in a row
+    # with a moving counter needed before data is applied; a repeated counter never is.
     e2e: {algorithm: crc8_sae_j1850, counter: TorqueCmd_Counter, checksum: TorqueCmd_CRC,
           max_counter_jump: 3}
     signals:

@@ -350,14 +350,16 @@ double MessageCodec::raw_to_phys(std::uint64_t raw, std::size_t signal) const no
   return to_phys(plans_[signal], raw & plans_[signal].raw_mask);
 }
 
-EncodeResult MessageCodec::encode(std::span<const double> phys,
-                                  std::span<std::uint8_t> data) const noexcept {
+EncodeResult MessageCodec::encode(std::span<const double> phys, std::span<std::uint8_t> data,
+                                  std::span<std::uint8_t> saturated_signals) const noexcept {
   EncodeResult result;
   const std::size_t length = message_->length;
   if (data.size() < length || phys.size() < plans_.size()) {
     result.short_buffer = true;
     return result;
   }
+  const bool flag = saturated_signals.size() >= plans_.size();
+  if (flag) std::fill_n(saturated_signals.data(), plans_.size(), std::uint8_t{0});
   std::fill_n(data.data(), length, std::uint8_t{0});
   // Without multiplexing no signal's presence depends on bytes already written,
   // so the signals of the first 8 bytes are gathered in registers and stored once.
@@ -377,7 +379,10 @@ EncodeResult MessageCodec::encode(std::span<const double> phys,
       raw = p.has_start_raw ? p.start_raw : to_raw(p, 0.0, saturated);
     } else {
       raw = to_raw(p, phys[i], saturated);
-      if (saturated) ++result.saturated;
+      if (saturated) {
+        ++result.saturated;
+        if (flag) saturated_signals[i] = 1;
+      }
     }
     if (gather && p.window && p.window_base == 0) {
       (p.window_big_endian ? gathered_be : gathered_le) |= (raw & p.raw_mask) << p.window_shift;

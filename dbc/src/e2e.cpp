@@ -179,6 +179,8 @@ const char* to_string(E2eStatus status) {
       return "counter repeated";
     case E2eStatus::kCounterJump:
       return "counter jump";
+    case E2eStatus::kSyncing:
+      return "synchronising";
   }
   return "unknown";
 }
@@ -190,7 +192,16 @@ bool accepted(E2eStatus status) {
 E2eReceiver::E2eReceiver(const MessageCodec& codec, const E2eConfig& config)
     : layout_(codec, config) {}
 
-void E2eReceiver::reset() noexcept { last_counter_.reset(); }
+void E2eReceiver::resynchronise() noexcept {
+  if (last_counter_) awaiting_new_counter_ = true;
+}
+
+E2eStatus E2eReceiver::start_sync(std::uint64_t counter) noexcept {
+  last_counter_ = counter;
+  awaiting_new_counter_ = false;
+  sync_remaining_ = layout_.config.sync_frames;
+  return sync_remaining_ == 0 ? E2eStatus::kFirstFrame : E2eStatus::kSyncing;
+}
 
 E2eStatus E2eReceiver::check(std::span<const std::uint8_t> data) noexcept {
   const MessageCodec& codec = *layout_.codec;
@@ -208,16 +219,23 @@ E2eStatus E2eReceiver::check(std::span<const std::uint8_t> data) noexcept {
   }
   if (!layout_.counter_index) return E2eStatus::kOk;
   if (counter > layout_.counter_max) return E2eStatus::kCounterJump;
-  if (!last_counter_) {
-    last_counter_ = counter;
-    return E2eStatus::kFirstFrame;
-  }
+  if (!last_counter_) return start_sync(counter);
   const std::uint64_t modulus = layout_.counter_max + 1;  // counter_max < 2^64 - 1 unless 64-bit
   const std::uint64_t delta =
       modulus == 0 ? counter - *last_counter_ : (counter + modulus - *last_counter_) % modulus;
-  if (delta == 0) return E2eStatus::kCounterRepeated;
+  if (delta == 0) {
+    // A repeat breaks a run in progress: "in a row" means without a stale frame between.
+    if (sync_remaining_ > 0) sync_remaining_ = layout_.config.sync_frames;
+    return E2eStatus::kCounterRepeated;
+  }
+  if (awaiting_new_counter_) return start_sync(counter);
+  if (delta > layout_.config.max_counter_jump) {
+    start_sync(counter);
+    return E2eStatus::kCounterJump;
+  }
   last_counter_ = counter;
-  return delta > layout_.config.max_counter_jump ? E2eStatus::kCounterJump : E2eStatus::kOk;
+  if (sync_remaining_ > 0 && --sync_remaining_ > 0) return E2eStatus::kSyncing;
+  return E2eStatus::kOk;
 }
 
 E2eTransmitter::E2eTransmitter(const MessageCodec& codec, const E2eConfig& config)

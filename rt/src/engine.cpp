@@ -196,6 +196,9 @@ void Engine::State::accept_frame(const can::Frame& frame) {
       case dbc::E2eStatus::kCounterJump:
         ++stats.counter_errors;
         return;
+      case dbc::E2eStatus::kSyncing:
+        ++stats.sync_held;
+        return;
     }
   }
   rx.codec->decode(payload, rx.phys, rx.valid);
@@ -277,7 +280,7 @@ void Engine::State::update_inputs(double dt_s) {
     if (!rx.timed_out && now_ns - rx.last_valid_ns > rx.timeout_ns) {
       rx.timed_out = true;
       ++snapshot.rx.timeouts;
-      if (rx.e2e) rx.e2e->reset();  // the counter starts afresh when frames return
+      if (rx.e2e) rx.e2e->resynchronise();
     }
     if (rx.timed_out) mask |= 1U << i;
     snapshot.input_age_ns[i] = rx.ever_valid ? now_ns - rx.last_valid_ns : -1;
@@ -447,8 +450,13 @@ void Engine::State::transmit(const TickContext& context) {
     frame.fd = tx.message->fd;
     frame.len = static_cast<std::uint8_t>(tx.message->length);
     const std::span<std::uint8_t> payload(frame.data.data(), frame.len);
-    const dbc::EncodeResult encoded = tx.codec->encode(tx.phys, payload);
-    snapshot.rx.saturated_out += encoded.saturated;
+    const dbc::EncodeResult encoded = tx.codec->encode(tx.phys, payload, tx.saturated);
+    std::size_t diagnostics_clamped = 0;
+    for (const TxSignal& s : tx.signals) {
+      if (s.kind == OutputKind::kDiagnostic && tx.saturated[s.index] != 0) ++diagnostics_clamped;
+    }
+    snapshot.rx.saturated_out += encoded.saturated - diagnostics_clamped;
+    snapshot.rx.saturated_diagnostics += diagnostics_clamped;
     if (tx.carries_latency_max) latency_window_max_ns = 0;
 
     TxFaults& f = tx.faults;

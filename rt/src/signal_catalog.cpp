@@ -9,6 +9,7 @@ namespace {
 using D = Dimension;
 using E = Encoding;
 using I = InputTarget;
+using K = OutputKind;
 using O = OutputSource;
 
 constexpr std::array kInputs{
@@ -33,33 +34,33 @@ constexpr std::array kInputs{
 // 70 m/s = 252 km/h; 2 rad/s = 115 deg/s; 20 m/s^2 = 2 g.
 constexpr double kPi = std::numbers::pi;
 constexpr std::array kOutputs{
-    OutputInfo{O::kWheelSpeedFL, "wheel_speed_fl", D::kSpeed, 0.0, 70.0, E::kSaturate},
-    OutputInfo{O::kWheelSpeedFR, "wheel_speed_fr", D::kSpeed, 0.0, 70.0, E::kSaturate},
-    OutputInfo{O::kWheelSpeedRL, "wheel_speed_rl", D::kSpeed, 0.0, 70.0, E::kSaturate},
-    OutputInfo{O::kWheelSpeedRR, "wheel_speed_rr", D::kSpeed, 0.0, 70.0, E::kSaturate},
-    OutputInfo{O::kWheelOmegaFL, "wheel_omega_fl", D::kAngularRate, 0.0, 250.0, E::kSaturate},
-    OutputInfo{O::kWheelOmegaFR, "wheel_omega_fr", D::kAngularRate, 0.0, 250.0, E::kSaturate},
-    OutputInfo{O::kWheelOmegaRL, "wheel_omega_rl", D::kAngularRate, 0.0, 250.0, E::kSaturate},
-    OutputInfo{O::kWheelOmegaRR, "wheel_omega_rr", D::kAngularRate, 0.0, 250.0, E::kSaturate},
-    OutputInfo{O::kAccelX, "accel_x", D::kAcceleration, -20.0, 20.0, E::kSaturate},
-    OutputInfo{O::kAccelY, "accel_y", D::kAcceleration, -20.0, 20.0, E::kSaturate},
-    OutputInfo{O::kAccelZ, "accel_z", D::kAcceleration, 0.0, 20.0, E::kSaturate},
-    OutputInfo{O::kRollRate, "roll_rate", D::kAngularRate, -2.0, 2.0, E::kSaturate},
-    OutputInfo{O::kPitchRate, "pitch_rate", D::kAngularRate, -2.0, 2.0, E::kSaturate},
-    OutputInfo{O::kYawRate, "yaw_rate", D::kAngularRate, -2.0, 2.0, E::kSaturate},
-    OutputInfo{O::kVehicleSpeed, "vehicle_speed", D::kSpeed, 0.0, 70.0, E::kSaturate},
-    OutputInfo{O::kVelocityX, "velocity_x", D::kSpeed, -20.0, 70.0, E::kSaturate},
-    OutputInfo{O::kVelocityY, "velocity_y", D::kSpeed, -20.0, 20.0, E::kSaturate},
-    OutputInfo{O::kRoll, "roll", D::kAngle, -0.5, 0.5, E::kSaturate},
-    OutputInfo{O::kPitch, "pitch", D::kAngle, -0.5, 0.5, E::kSaturate},
-    OutputInfo{O::kYaw, "yaw", D::kAngle, -kPi, kPi, E::kSaturate},
-    OutputInfo{O::kSimState, "sim_state", D::kNone, 0.0, 4.0, E::kSaturate},
-    OutputInfo{O::kEchoCounter, "echo_counter", D::kNone, 0.0, 0.0, E::kWrap},
-    OutputInfo{O::kTickCounter, "tick_counter", D::kNone, 0.0, 0.0, E::kWrap},
-    OutputInfo{O::kDeadlineMisses, "deadline_misses", D::kNone, 0.0, 0.0, E::kWrap},
-    OutputInfo{O::kRxRejected, "rx_rejected", D::kNone, 0.0, 0.0, E::kWrap},
-    OutputInfo{O::kLoopLatencyMax, "loop_latency_max", D::kTime, 0.0, 1e-3, E::kSaturate},
-    OutputInfo{O::kInputsTimedOut, "inputs_timed_out", D::kNone, 0.0, 0.0, E::kSaturate},
+    OutputInfo{O::kWheelSpeedFL, "wheel_speed_fl", D::kSpeed, 0.0, 70.0, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kWheelSpeedFR, "wheel_speed_fr", D::kSpeed, 0.0, 70.0, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kWheelSpeedRL, "wheel_speed_rl", D::kSpeed, 0.0, 70.0, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kWheelSpeedRR, "wheel_speed_rr", D::kSpeed, 0.0, 70.0, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kWheelOmegaFL, "wheel_omega_fl", D::kAngularRate, 0.0, 250.0, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kWheelOmegaFR, "wheel_omega_fr", D::kAngularRate, 0.0, 250.0, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kWheelOmegaRL, "wheel_omega_rl", D::kAngularRate, 0.0, 250.0, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kWheelOmegaRR, "wheel_omega_rr", D::kAngularRate, 0.0, 250.0, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kAccelX, "accel_x", D::kAcceleration, -20.0, 20.0, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kAccelY, "accel_y", D::kAcceleration, -20.0, 20.0, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kAccelZ, "accel_z", D::kAcceleration, 0.0, 20.0, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kRollRate, "roll_rate", D::kAngularRate, -2.0, 2.0, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kPitchRate, "pitch_rate", D::kAngularRate, -2.0, 2.0, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kYawRate, "yaw_rate", D::kAngularRate, -2.0, 2.0, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kVehicleSpeed, "vehicle_speed", D::kSpeed, 0.0, 70.0, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kVelocityX, "velocity_x", D::kSpeed, -20.0, 70.0, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kVelocityY, "velocity_y", D::kSpeed, -20.0, 20.0, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kRoll, "roll", D::kAngle, -0.5, 0.5, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kPitch, "pitch", D::kAngle, -0.5, 0.5, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kYaw, "yaw", D::kAngle, -kPi, kPi, E::kSaturate, K::kMeasurement},
+    OutputInfo{O::kSimState, "sim_state", D::kNone, 0.0, 4.0, E::kSaturate, K::kDiagnostic},
+    OutputInfo{O::kEchoCounter, "echo_counter", D::kNone, 0.0, 0.0, E::kWrap, K::kDiagnostic},
+    OutputInfo{O::kTickCounter, "tick_counter", D::kNone, 0.0, 0.0, E::kWrap, K::kDiagnostic},
+    OutputInfo{O::kDeadlineMisses, "deadline_misses", D::kNone, 0.0, 0.0, E::kWrap, K::kDiagnostic},
+    OutputInfo{O::kRxRejected, "rx_rejected", D::kNone, 0.0, 0.0, E::kWrap, K::kDiagnostic},
+    OutputInfo{O::kLoopLatencyMax, "loop_latency_max", D::kTime, 0.0, 1e-3, E::kSaturate, K::kDiagnostic},
+    OutputInfo{O::kInputsTimedOut, "inputs_timed_out", D::kNone, 0.0, 0.0, E::kSaturate, K::kDiagnostic},
 };
 
 }  // namespace

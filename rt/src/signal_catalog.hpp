@@ -22,6 +22,11 @@ enum class Encoding : std::uint8_t {
   kWrap,      // an integer count taken modulo the signal's raw range (counters)
 };
 
+// A measurement is what a sensor on the car would report: it may get bias,
+// noise and delay. A diagnostic reports the simulator itself (state, counters,
+// loop timing); its saturation is counted apart, as it says nothing of the car.
+enum class OutputKind : std::uint8_t { kMeasurement, kDiagnostic };
+
 struct OutputInfo {
   OutputSource source;
   std::string_view name;
@@ -29,6 +34,7 @@ struct OutputInfo {
   double expected_min_si;  // range the signal must hold (after unit conversion)
   double expected_max_si;
   Encoding encoding;
+  OutputKind kind;
 };
 
 std::span<const InputInfo> input_catalog();

@@ -218,7 +218,8 @@ RxMessage compile_input(const Checker& c, const InputMessageConfig& in, std::int
   if (in.timeout_ms) {
     rx.timeout_ns = static_cast<std::int64_t>(std::llround(*in.timeout_ms * 1e6));
   } else if (m.cycle_time_ms && *m.cycle_time_ms > 0) {
-    rx.timeout_ns = 3 * static_cast<std::int64_t>(*m.cycle_time_ms) * 1'000'000;
+    // Two lost frames, and the next one up to half a cycle late: 3.5 cycles.
+    rx.timeout_ns = 7 * static_cast<std::int64_t>(*m.cycle_time_ms) * 1'000'000 / 2;
   } else {
     c.fail(in.line, "message " + m.name + " has no GenMsgCycleTime in " + c.dbc_name() +
                         "; give its timeout with `timeout_ms:`");
@@ -248,8 +249,6 @@ RxMessage compile_input(const Checker& c, const InputMessageConfig& in, std::int
   return rx;
 }
 
-bool is_measurement(OutputSource source) { return source <= OutputSource::kYaw; }
-
 TxSignal compile_output_signal(const Checker& c, const SignalPlan& plan, const dbc::Message& m,
                                const OutputMessageConfig& out, const OutputSignalConfig& sc,
                                std::size_t position) {
@@ -263,10 +262,11 @@ TxSignal compile_output_signal(const Checker& c, const SignalPlan& plan, const d
   signal.source = sc.source;
   signal.encoding = source.encoding;
   signal.from_si = 1.0 / u.to_si;
+  signal.kind = source.kind;
   signal.realism = sc.realism;
   const bool realistic =
       sc.realism.bias != 0.0 || sc.realism.noise_std != 0.0 || sc.realism.delay_ticks != 0;
-  if (realistic && !is_measurement(sc.source)) {
+  if (realistic && source.kind != OutputKind::kMeasurement) {
     c.fail(sc.line, "bias, noise and delay apply to measured outputs only, not to " +
                         std::string(source.name));
   }
@@ -386,6 +386,7 @@ void compile_outputs(const Checker& c, SignalPlan& plan) {
           s.start_value_raw.value_or(0.0) * s.factor + s.offset;
     }
     tx.phys = tx.start_phys;
+    tx.saturated.assign(tx.codec->signal_count(), 0);
     for (const OutputSignalConfig& sc : out.signals) {
       const auto mapped =
           std::count_if(out.signals.begin(), out.signals.end(),

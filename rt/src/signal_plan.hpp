@@ -49,6 +49,7 @@ struct TxSignal {
   std::size_t index = 0;
   OutputSource source = OutputSource::kVehicleSpeed;
   Encoding encoding = Encoding::kSaturate;
+  OutputKind kind = OutputKind::kMeasurement;
   double from_si = 1.0;       // SI -> signal unit
   std::uint64_t modulus = 0;  // kWrap: 2^length
   std::size_t echo_rx = 0;    // kEchoCounter: index into rx
@@ -86,6 +87,7 @@ struct TxMessage {
   std::vector<TxSignal> signals;
   std::vector<double> start_phys;  // GenSigStartValue (raw, or 0) in physical units
   std::vector<double> phys;
+  std::vector<std::uint8_t> saturated;  // per codec signal: clamped in the last encode
   std::int64_t cycle_ns = 0;
   std::int64_t next_due_ns = 0;  // simulated time of the next transmission
   bool carries_latency_max = false;

@@ -85,7 +85,8 @@ dbc::ChecksumAlgorithm parse_algorithm(const Reader& r, const YAML::Node& node) 
 dbc::E2eConfig parse_e2e(const Reader& r, const YAML::Node& node) {
   r.require_map(node, "e2e");
   r.allow_keys(node,
-               {"algorithm", "counter", "checksum", "data_id", "data_id_list", "max_counter_jump"},
+               {"algorithm", "counter", "checksum", "data_id", "data_id_list", "max_counter_jump",
+                "sync_frames"},
                "e2e");
   dbc::E2eConfig e2e;
   if (node["algorithm"]) e2e.algorithm = parse_algorithm(r, node["algorithm"]);
@@ -106,6 +107,10 @@ dbc::E2eConfig parse_e2e(const Reader& r, const YAML::Node& node) {
   if (node["max_counter_jump"]) {
     e2e.max_counter_jump =
         static_cast<std::uint32_t>(r.integer(node["max_counter_jump"], "max_counter_jump", 1, 14));
+  }
+  if (node["sync_frames"]) {
+    e2e.sync_frames =
+        static_cast<std::uint32_t>(r.integer(node["sync_frames"], "sync_frames", 0, 15));
   }
   const bool has_checksum = !e2e.checksum_signal.empty();
   const bool needs_checksum = e2e.algorithm != dbc::ChecksumAlgorithm::kNone;

@@ -7,6 +7,7 @@
 //   counter in the low nibble of byte 1), as also used by the open autosar-e2e package.
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <string_view>
 
 #include "hil/dbc/checksum.hpp"
@@ -100,7 +101,7 @@ TEST(E2e, AutosarProfile1SpecificationExamples) {
     EXPECT_EQ(first, c.counter0) << static_cast<int>(c.mode);
     const Bytes second = protect_once(tx, Bytes(8, 0));
     EXPECT_EQ(second, c.counter1) << static_cast<int>(c.mode);
-    EXPECT_EQ(rx.check(c.counter0), E2eStatus::kFirstFrame);
+    EXPECT_EQ(rx.check(c.counter0), E2eStatus::kSyncing);
     EXPECT_EQ(rx.check(c.counter1), E2eStatus::kOk);
   }
 }
@@ -114,7 +115,7 @@ TEST(E2e, AutosarProfile1CounterWrapsAtFourteen) {
     Bytes data(8, 0);
     tx.protect(data);
     EXPECT_EQ(codec.decode_raw(data, 1), static_cast<std::uint64_t>(i % 15));
-    EXPECT_EQ(rx.check(data), i == 0 ? E2eStatus::kFirstFrame : E2eStatus::kOk) << i;
+    EXPECT_EQ(rx.check(data), i == 0 ? E2eStatus::kSyncing : E2eStatus::kOk) << i;
   }
 }
 
@@ -143,7 +144,7 @@ TEST(E2e, AutosarProfile2Examples) {
   data = {0, 1, 2, 3, 4, 5, 6, 7};
   tx.protect(data);
   EXPECT_EQ(data, (Bytes{0xBC, 0x02, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07}));
-  EXPECT_EQ(rx.check(data), E2eStatus::kFirstFrame);
+  EXPECT_EQ(rx.check(data), E2eStatus::kSyncing);
   // The same frame claiming counter 1 fails: wrong data ID and wrong CRC.
   Bytes forged = data;
   forged[1] = 0x01;
@@ -206,7 +207,7 @@ TEST(E2e, ReceiverOrderLengthThenChecksumThenCounter) {
   };
   Bytes f = next();
   EXPECT_EQ(rx.check(Bytes(f.begin(), f.begin() + 7)), E2eStatus::kWrongLength);
-  EXPECT_EQ(rx.check(f), E2eStatus::kFirstFrame);
+  EXPECT_EQ(rx.check(f), E2eStatus::kSyncing);
   EXPECT_EQ(rx.check(f), E2eStatus::kCounterRepeated);
   // Corrupt checksum is found before the (also repeated) counter.
   tx.hold_counter(true);
@@ -225,14 +226,106 @@ TEST(E2e, ReceiverOrderLengthThenChecksumThenCounter) {
   EXPECT_EQ(tx.counter(), 14u);
   EXPECT_EQ(rx.check(next()), E2eStatus::kOk);
   EXPECT_EQ(tx.counter(), 0u);
-  rx.reset();
-  EXPECT_EQ(rx.check(next()), E2eStatus::kFirstFrame);
+  rx.resynchronise();
+  EXPECT_EQ(rx.check(next()), E2eStatus::kSyncing);
+  EXPECT_EQ(rx.check(next()), E2eStatus::kOk);
   // A counter above the wrap value (15) cannot come from a correct sender.
   Bytes bad = next();
   codec.encode_raw(15, *codec.signal_index("BrakeCmd_Counter"), bad);
   E2eConfig counter_only = config_of("BrakeCmd_Counter", "", ChecksumAlgorithm::kNone);
   E2eReceiver rx2(codec, counter_only);
   EXPECT_EQ(rx2.check(bad), E2eStatus::kCounterJump);
+}
+
+// The receiver's state machine, frame by frame, for a sender that is stuck, one
+// that returns after a timeout, and the run of sync_frames after each
+// synchronisation point (hand-worked sequences; counter wraps at 14).
+struct SyncRig {
+  explicit SyncRig(std::uint32_t sync_frames, std::uint32_t max_jump = 3)
+      : codec(message(default_interface(), "ECU_BrakeCmd")),
+        config(config_of("BrakeCmd_Counter", "BrakeCmd_CRC", ChecksumAlgorithm::kCrc8SaeJ1850)) {
+    config.sync_frames = sync_frames;
+    config.max_counter_jump = max_jump;
+    tx.emplace(codec, config);
+    rx.emplace(codec, config);
+  }
+  Bytes next() {
+    Bytes d(8, 0x11);
+    tx->protect(d);
+    return d;
+  }
+  MessageCodec codec;
+  E2eConfig config;
+  std::optional<E2eTransmitter> tx;
+  std::optional<E2eReceiver> rx;
+};
+
+TEST(E2eSync, StuckSenderIsNeverAcceptedNotEvenAfterTimeouts) {
+  for (std::uint32_t sync : {0u, 1u, 3u}) {
+    SyncRig r(sync);
+    const Bytes stuck = r.next();
+    const E2eStatus first = r.rx->check(stuck);
+    EXPECT_EQ(first, sync == 0 ? E2eStatus::kFirstFrame : E2eStatus::kSyncing) << sync;
+    for (int i = 0; i < 200; ++i) {
+      if (i % 4 == 3) r.rx->resynchronise();  // the caller's timeout, again and again
+      EXPECT_EQ(r.rx->check(stuck), E2eStatus::kCounterRepeated) << sync << " " << i;
+    }
+  }
+}
+
+TEST(E2eSync, FirstFrameIsHeldBackUntilTheRunIsComplete) {
+  SyncRig r(3);
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kSyncing);  // 0: synchronisation point
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kSyncing);  // 1: one in a row
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kSyncing);  // 2: two
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kOk);       // 3: three: accepted
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kOk);
+}
+
+TEST(E2eSync, ARepeatRestartsARunInProgress) {
+  SyncRig r(2);
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kSyncing);  // 0
+  const Bytes one = r.next();
+  EXPECT_EQ(r.rx->check(one), E2eStatus::kSyncing);  // 1: one of two
+  EXPECT_EQ(r.rx->check(one), E2eStatus::kCounterRepeated);
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kSyncing);  // 2: one of two again
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kOk);       // 3
+  // Once synchronised, a single repeat is rejected but does not resynchronise.
+  const Bytes four = r.next();
+  EXPECT_EQ(r.rx->check(four), E2eStatus::kOk);
+  EXPECT_EQ(r.rx->check(four), E2eStatus::kCounterRepeated);
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kOk);  // 5
+}
+
+TEST(E2eSync, AfterATimeoutAnyMovedCounterStartsARun) {
+  SyncRig r(1);
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kSyncing);  // 0
+  const Bytes one = r.next();
+  EXPECT_EQ(r.rx->check(one), E2eStatus::kOk);  // 1
+  r.rx->resynchronise();
+  EXPECT_EQ(r.rx->check(one), E2eStatus::kCounterRepeated);  // the last one again
+  r.tx->skip_counter(8);                                     // frames lost in the timeout
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kSyncing);     // 11: jump 10, new point
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kOk);          // 12
+}
+
+TEST(E2eSync, ACounterJumpIsASynchronisationPoint) {
+  SyncRig r(2, 1);
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kSyncing);  // 0
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kSyncing);  // 1
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kOk);       // 2
+  r.tx->skip_counter(1);
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kCounterJump);  // 4
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kSyncing);      // 5
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kOk);           // 6
+}
+
+TEST(E2eSync, ChecksumErrorsDoNotMoveTheCounterState) {
+  SyncRig r(1);
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kSyncing);  // 0
+  r.tx->corrupt_next_checksum();
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kChecksumError);  // 1, corrupt
+  EXPECT_EQ(r.rx->check(r.next()), E2eStatus::kOk);             // 2: jump 2 <= 3
 }
 
 TEST(E2e, BadConfigurationsAreRejected) {

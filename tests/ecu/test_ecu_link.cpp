@@ -197,15 +197,19 @@ can::Frame wheel_speeds(double fl_kph, double rr_kph, unsigned counter) {
 }
 
 TEST_F(EcuLinkTest, DecodesWheelSpeedsAndRejectsBadFrames) {
-  sim_side_.send(wheel_speeds(72.0, 36.0, 0));
+  sim_side_.send(wheel_speeds(72.0, 36.0, 0));  // synchronises the counter check: held back
+  link_.receive(ecu_side_, 500);
+  EXPECT_EQ(link_.feedback().wheel_speeds_ns, -1);
+  EXPECT_EQ(link_.counters().rx_sync_held, 1u);
+  sim_side_.send(wheel_speeds(72.0, 36.0, 1));
   link_.receive(ecu_side_, 1000);
   EXPECT_NEAR(link_.feedback().wheel_speed_mps[kFL], 20.0, 1e-9);
   EXPECT_NEAR(link_.feedback().wheel_speed_mps[kRR], 10.0, 1e-9);
   EXPECT_EQ(link_.feedback().wheel_speeds_ns, 1000);
-  can::Frame bad = wheel_speeds(90.0, 90.0, 1);
+  can::Frame bad = wheel_speeds(90.0, 90.0, 2);
   bad.data[7] ^= 0x01;
   sim_side_.send(bad);
-  can::Frame short_frame = wheel_speeds(90.0, 90.0, 1);
+  can::Frame short_frame = wheel_speeds(90.0, 90.0, 2);
   short_frame.len = 6;
   sim_side_.send(short_frame);
   link_.receive(ecu_side_, 2000);
@@ -225,6 +229,8 @@ TEST_F(EcuLinkTest, RecordsInputTimeoutEdgesFromSimStatus) {
     set_bits(f, 60, 4, timed_out);
     return f;
   };
+  sim_side_.send(status(0, 15));  // the counter check synchronises on it: held back
+  link_.receive(ecu_side_, 50);
   sim_side_.send(status(0, 0));
   link_.receive(ecu_side_, 100);
   sim_side_.send(status(1, 1));

@@ -134,6 +134,10 @@ class EngineRig {
   }
   void ecu_send(const can::Frame& frame) { ecu_bus.send(frame); }
   void ecu_send(const std::string& name) { ecu_bus.send(ecu(name).frame()); }
+  // A frame whose counter the engine's check synchronises on and holds back (the
+  // default sync_frames 1), so that the next frame of the message, sent in the same
+  // period or later, is the first one applied.
+  void ecu_synchronise(const std::string& name) { ecu_send(name); }
 
   std::vector<SeenFrame> frames_with_id(std::uint32_t id) const {
     std::vector<SeenFrame> out;

@@ -25,6 +25,7 @@ TEST(Engine, TorqueFrameOfTickKDrivesTheModelInTickKPlusOne) {
   EngineRig rig;
   rig.ticks(5);
   set_torques(rig.ecu("ECU_TorqueCmd"), 100.0, 110.0, 120.0, 130.5);
+  rig.ecu_synchronise("ECU_TorqueCmd");
   rig.ecu_send("ECU_TorqueCmd");  // on the bus during period 4 -> 5
   EXPECT_EQ(rig.model.last_inputs.drive_torque_Nm[0], 0.0);
   rig.tick();  // tick 5
@@ -33,7 +34,8 @@ TEST(Engine, TorqueFrameOfTickKDrivesTheModelInTickKPlusOne) {
   EXPECT_EQ(rig.model.last_inputs.drive_torque_Nm[2], 120.0);
   EXPECT_EQ(rig.model.last_inputs.drive_torque_Nm[3], 130.5);
   EXPECT_EQ(rig.snapshot().received.drive_torque_Nm[3], 130.5);
-  EXPECT_EQ(rig.snapshot().rx.frames_in, 1U);
+  EXPECT_EQ(rig.snapshot().rx.frames_in, 2U);
+  EXPECT_EQ(rig.snapshot().rx.sync_held, 1U);
   EXPECT_EQ(rig.snapshot().rx.rejected(), 0U);
 }
 
@@ -43,10 +45,12 @@ TEST(Engine, SteeringAndBrakeReachTheModelInSi) {
   steer.set("SteerCmd_Mode", 1);
   steer.set("SteerCmd_FrontAngle", 10.0);
   steer.set("SteerCmd_RearAngle", -2.0);
+  rig.ecu_synchronise("ECU_SteerCmd");
   rig.ecu_send("ECU_SteerCmd");
   EcuMessage& brake = rig.ecu("ECU_BrakeCmd");
   brake.set("BrakeCmd_FL", 1000);
   brake.set("BrakeCmd_RR", 250);
+  rig.ecu_synchronise("ECU_BrakeCmd");
   rig.ecu_send("ECU_BrakeCmd");
   rig.tick();
   const model::VehicleInputs& in = rig.model.last_inputs;
@@ -64,6 +68,7 @@ TEST(Engine, SteerModeFrontOnlyZeroesRearAndHoldKeepsAngles) {
   steer.set("SteerCmd_Mode", 0);
   steer.set("SteerCmd_FrontAngle", 5.0);
   steer.set("SteerCmd_RearAngle", 3.0);
+  rig.ecu_synchronise("ECU_SteerCmd");
   rig.ecu_send("ECU_SteerCmd");
   rig.tick();
   EXPECT_NEAR(rig.model.last_inputs.steer_angle_rad[0], 5.0 * kDeg, 1e-12);
@@ -123,16 +128,17 @@ TEST(Engine, EcuSilenceRampsTorqueToZeroAfterTimeoutAndRecovers) {
   config.fallback.torque_ramp_Nm_per_s = 5000.0;  // a slow ramp, to see it ramp
   EngineRig rig(std::move(config));
   set_torques(rig.ecu("ECU_TorqueCmd"), 100.0, 100.0, 100.0, 100.0);
+  rig.ecu_synchronise("ECU_TorqueCmd");
   for (int i = 0; i < 5; ++i) {  // frames at ticks 0, 10, .., 40
     rig.ecu_send("ECU_TorqueCmd");
     rig.ticks(10);
   }
-  // Last valid frame accepted in tick 40; timeout 3 x 10 ms: still valid in tick 70.
+  // Last valid frame accepted in tick 40; timeout 3.5 x 10 ms: still valid in tick 75.
   ASSERT_EQ(rig.next_tick, 50U);
-  rig.ticks(21);  // through tick 70
+  rig.ticks(26);  // through tick 75
   EXPECT_EQ(rig.snapshot().rx.inputs_timed_out & 1U, 0U);
   EXPECT_EQ(rig.model.last_inputs.drive_torque_Nm[0], 100.0);
-  rig.tick();  // tick 71: 31 ms of silence
+  rig.tick();  // tick 76: 36 ms of silence
   EXPECT_EQ(rig.snapshot().rx.inputs_timed_out & 1U, 1U);
   EXPECT_EQ(rig.snapshot().rx.timeouts, 1U);
   EXPECT_EQ(rig.snapshot().sim_state, SimState::kEcuTimeout);
@@ -144,13 +150,18 @@ TEST(Engine, EcuSilenceRampsTorqueToZeroAfterTimeoutAndRecovers) {
   EXPECT_EQ(rig.model.last_inputs.drive_torque_Nm[0], 0.0);
   EXPECT_EQ(rig.snapshot().received.drive_torque_Nm[0],
             100.0);  // last received, kept for the record
-  // Frames return: the next tick applies them.
+  // Frames return: the counter check resynchronises on the first, the second is applied.
   set_torques(rig.ecu("ECU_TorqueCmd"), 50.0, 50.0, 50.0, 50.0);
+  rig.ecu_send("ECU_TorqueCmd");
+  rig.tick();
+  EXPECT_EQ(rig.model.last_inputs.drive_torque_Nm[0], 0.0);
+  EXPECT_EQ(rig.snapshot().rx.inputs_timed_out & 1U, 1U);
   rig.ecu_send("ECU_TorqueCmd");
   rig.tick();
   EXPECT_EQ(rig.model.last_inputs.drive_torque_Nm[0], 50.0);
   EXPECT_EQ(rig.snapshot().rx.inputs_timed_out & 1U, 0U);
   EXPECT_EQ(rig.snapshot().rx.timeouts, 1U);
+  EXPECT_EQ(rig.snapshot().rx.sync_held, 2U);
 }
 
 TEST(Engine, SteeringHoldsAndBrakeHoldsInTimeout) {
@@ -158,8 +169,10 @@ TEST(Engine, SteeringHoldsAndBrakeHoldsInTimeout) {
   EcuMessage& steer = rig.ecu("ECU_SteerCmd");
   steer.set("SteerCmd_Mode", 1);
   steer.set("SteerCmd_FrontAngle", 4.0);
+  rig.ecu_synchronise("ECU_SteerCmd");
   rig.ecu_send("ECU_SteerCmd");
   rig.ecu("ECU_BrakeCmd").set("BrakeCmd_FL", 300);
+  rig.ecu_synchronise("ECU_BrakeCmd");
   rig.ecu_send("ECU_BrakeCmd");
   rig.ticks(100);
   EXPECT_EQ(rig.snapshot().rx.inputs_timed_out & 6U, 6U);
@@ -188,6 +201,7 @@ TEST(Engine, InputsStartInTimeoutWithSafeValues) {
 TEST(Engine, BadChecksumIsRejectedCountedAndNotApplied) {
   EngineRig rig;
   set_torques(rig.ecu("ECU_TorqueCmd"), 10.0, 10.0, 10.0, 10.0);
+  rig.ecu_synchronise("ECU_TorqueCmd");
   rig.ecu_send("ECU_TorqueCmd");
   rig.tick();
   set_torques(rig.ecu("ECU_TorqueCmd"), 999.0, 999.0, 999.0, 999.0);
@@ -204,6 +218,7 @@ TEST(Engine, StuckCounterIsRejectedCountedAndNotApplied) {
   EngineRig rig;
   EcuMessage& torque = rig.ecu("ECU_TorqueCmd");
   set_torques(torque, 10.0, 10.0, 10.0, 10.0);
+  rig.ecu_synchronise("ECU_TorqueCmd");
   rig.ecu_send("ECU_TorqueCmd");
   rig.tick();
   torque.e2e().hold_counter(true);
@@ -234,6 +249,7 @@ TEST(Engine, UnknownIdAndOutOfRangeValueAreRejectedAndCounted) {
   rig.ecu_send(unknown);
   // 13-bit signed raw 4095 x 0.5 Nm = 2047.5 Nm, beyond the DBC's [-2000|2000].
   EcuMessage& torque = rig.ecu("ECU_TorqueCmd");
+  rig.ecu_synchronise("ECU_TorqueCmd");
   can::Frame frame = torque.frame();
   std::span<std::uint8_t> payload(frame.data.data(), frame.len);
   torque.codec().encode_raw(4095, *torque.codec().signal_index("TorqueCmd_FL"), payload);
@@ -290,9 +306,10 @@ TEST(Engine, TransmittedChecksumsAndCountersPassTheEcusCheck) {
   rig.ticks(100);
   const std::vector<SeenFrame> frames = rig.frames_with_id(m.id);
   ASSERT_EQ(frames.size(), 10U);
-  for (const SeenFrame& f : frames) {
-    EXPECT_TRUE(dbc::accepted(
-        check.check(std::span<const std::uint8_t>(f.frame.data.data(), f.frame.len))));
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const dbc::E2eStatus status = check.check(
+        std::span<const std::uint8_t>(frames[i].frame.data.data(), frames[i].frame.len));
+    EXPECT_EQ(status, i == 0 ? dbc::E2eStatus::kSyncing : dbc::E2eStatus::kOk) << i;
   }
 }
 

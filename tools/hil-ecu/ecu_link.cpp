@@ -140,6 +140,8 @@ void EcuLink::receive(can::Bus& bus, std::int64_t now_ns) noexcept {
         known = true;
         if (rx_[m]->accept(frame)) {
           decode(static_cast<SimMessage>(m), now_ns);
+        } else if (rx_[m]->last_status() == dbc::E2eStatus::kSyncing) {
+          ++counters_.rx_sync_held;
         } else {
           ++counters_.rx_rejected;
         }

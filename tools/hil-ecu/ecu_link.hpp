@@ -53,6 +53,7 @@ struct LinkCounters {
   std::uint64_t tx_not_sent = 0;  // bus refused (dropped, invalid, queued)
   std::uint64_t rx_frames = 0;
   std::uint64_t rx_rejected = 0;  // simulator frames failing length/checksum/counter
+  std::uint64_t rx_sync_held = 0;  // valid frames held back while the counter check synchronised
   std::uint64_t rx_ignored = 0;   // ids the ECU does not read
   std::uint64_t status_frames = 0;
 };

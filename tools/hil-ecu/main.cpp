@@ -350,9 +350,11 @@ int main(int argc, char** argv) {
   std::printf("hil-ecu summary (%.3f s, mode %s, interface %s)\n",
               static_cast<double>(last_ms) * 1e-3, mode_text.c_str(), interface.c_str());
   std::printf(
-      "  frames: sent %llu, not sent %llu, received %llu, rejected %llu, ignored %llu\n",
+      "  frames: sent %llu, not sent %llu, received %llu, rejected %llu, held while "
+      "synchronising %llu, ignored %llu\n",
       static_cast<unsigned long long>(c.tx_frames), static_cast<unsigned long long>(c.tx_not_sent),
       static_cast<unsigned long long>(c.rx_frames), static_cast<unsigned long long>(c.rx_rejected),
+      static_cast<unsigned long long>(c.rx_sync_held),
       static_cast<unsigned long long>(c.rx_ignored));
   std::printf("  loop: missed ticks %llu, max lateness %.3f ms, stale feedback ticks %llu\n",
               static_cast<unsigned long long>(ticker.missed_ticks()),
@@ -368,6 +370,7 @@ int main(int argc, char** argv) {
   field("tx_not_sent", std::to_string(c.tx_not_sent));
   field("rx_frames", std::to_string(c.rx_frames));
   field("rx_rejected", std::to_string(c.rx_rejected));
+  field("rx_sync_held", std::to_string(c.rx_sync_held));
   field("status_frames", std::to_string(c.status_frames));
   field("missed_ticks", std::to_string(ticker.missed_ticks()));
   field("stale_feedback_ticks", std::to_string(ecu->stale_feedback_ticks()));

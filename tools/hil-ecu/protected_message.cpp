@@ -76,8 +76,4 @@ bool RxMessage::accept(const can::Frame& frame) noexcept {
   return true;
 }
 
-void RxMessage::reset_e2e() noexcept {
-  if (e2e_) e2e_->reset();
-}
-
 }  // namespace hil::ecu

@@ -49,7 +49,6 @@ class RxMessage {
   double value(std::size_t signal_index) const noexcept { return phys_[signal_index]; }
   std::uint64_t raw(std::size_t signal_index) const noexcept { return raw_[signal_index]; }
   dbc::E2eStatus last_status() const noexcept { return last_status_; }
-  void reset_e2e() noexcept;
 
  private:
   dbc::MessageCodec codec_;

@@ -77,6 +77,8 @@ void fill_stats_message(const rt::Snapshot& snapshot, const MonitorCounters& mon
   message.send_failed = as_i64(rx.send_failed);
   message.fault_dropped = as_i64(rx.fault_dropped);
   message.saturated_out = as_i64(rx.saturated_out);
+  message.saturated_diagnostics = as_i64(rx.saturated_diagnostics);
+  message.sync_held = as_i64(rx.sync_held);
   message.timeouts = as_i64(rx.timeouts);
   message.inputs_timed_out = static_cast<std::int32_t>(rx.inputs_timed_out);
 

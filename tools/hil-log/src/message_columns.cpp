@@ -161,6 +161,8 @@ std::unique_ptr<MessageColumns> stats_columns() {
   t->add("send_failed", &M::send_failed);
   t->add("fault_dropped", &M::fault_dropped);
   t->add("saturated_out", &M::saturated_out);
+  t->add("saturated_diagnostics", &M::saturated_diagnostics);
+  t->add("sync_held", &M::sync_held);
   t->add("timeouts", &M::timeouts);
   t->add("inputs_timed_out", &M::inputs_timed_out);
   t->add("bus_state", &M::bus_state);

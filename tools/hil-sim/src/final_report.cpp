@@ -25,7 +25,7 @@ void print_final_report(std::ostream& out, const rt::Snapshot& s, const rt::SimC
   out << "  rejected: " << rx.rejected() << " (unknown id " << rx.unknown_id << ", wrong length "
       << rx.wrong_length << ", checksum " << rx.checksum_errors << ", counter " << rx.counter_errors
       << ", non-finite " << rx.non_finite << ", out of range " << rx.out_of_range << "); ignored "
-      << rx.ignored << "\n";
+      << rx.ignored << "; held while synchronising " << rx.sync_held << "\n";
   out << "  timeouts: " << rx.timeouts << "; in timeout now:";
   bool any = false;
   for (std::size_t i = 0; i < config.inputs.size(); ++i) {
@@ -35,8 +35,8 @@ void print_final_report(std::ostream& out, const rt::Snapshot& s, const rt::SimC
     }
   }
   out << (any ? "\n" : " none\n");
-  out << "  saturated outputs: " << rx.saturated_out << ", model rejected steps "
-      << s.model_rejected_steps << "\n";
+  out << "  saturated outputs: " << rx.saturated_out << " (diagnostics " << rx.saturated_diagnostics
+      << "), model rejected steps " << s.model_rejected_steps << "\n";
   out << "  bus: " << can::to_string(s.bus_state) << ", rx dropped by kernel "
       << s.bus.rx_dropped_by_kernel << ", tx dropped " << s.bus.tx_dropped << ", reconnects "
       << s.bus.reconnects << "\n";

@@ -59,7 +59,10 @@ class MessageCodec {
   // Writes message().length bytes into data (which must be at least that long).
   // phys must have signal_count() elements; signals inactive under the chosen
   // multiplexor value are not written. Rounds half to even; saturates, never wraps.
-  EncodeResult encode(std::span<const double> phys, std::span<std::uint8_t> data) const noexcept;
+  // saturated_signals, when it has signal_count() elements, gets 1 for each
+  // signal that was clamped and 0 for every other.
+  EncodeResult encode(std::span<const double> phys, std::span<std::uint8_t> data,
+                      std::span<std::uint8_t> saturated_signals = {}) const noexcept;
   // Writes the low bits of raw into the signal's bits (nothing if data is too short).
   void encode_raw(std::uint64_t raw, std::size_t signal,
                   std::span<std::uint8_t> data) const noexcept;

@@ -4,6 +4,14 @@
 // caller's (it owns the clock). Transmit: signals packed by the caller, then
 // protect() advances the counter and computes the checksum last.
 // No allocation after construction; safe on the real-time thread.
+//
+// The receiver's counter check is a small state machine, as AUTOSAR E2E's:
+// a repeated counter is never accepted, not even after a timeout (the last
+// counter seen is kept for the receiver's lifetime), and after every
+// synchronisation point (the first frame, a timeout, a counter jump) data is
+// accepted only once sync_frames frames in a row have moved the counter on by
+// 1..max_counter_jump. A sender stuck on one frame therefore never drives the
+// receiver, however long it keeps sending.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -40,17 +48,23 @@ struct E2eConfig {
   std::vector<std::uint8_t> data_id_list;  // profile 2: 16 entries
   // A jump larger than this is an error (1: every frame expected).
   std::uint32_t max_counter_jump = 1;
+  // Frames in a row with a moving counter needed after a synchronisation point
+  // (first frame, timeout, counter jump) before data is accepted again; the
+  // frame that completes the run is the first one accepted. 0 accepts the
+  // synchronising frame itself (never a repeated counter).
+  std::uint32_t sync_frames = 1;
   E2eDataIdMode data_id_mode = E2eDataIdMode::kBoth;  // profile 1
   std::string data_id_nibble_signal;                  // profile 1, kNibble: a 4-bit signal
 };
 
 enum class E2eStatus : std::uint8_t {
   kOk,
-  kFirstFrame,  // counter seeded, frame accepted
+  kFirstFrame,  // synchronised on this frame and accepted (sync_frames 0 only)
   kWrongLength,
   kChecksumError,
-  kCounterRepeated,  // same counter again (stuck)
+  kCounterRepeated,  // same counter again (stuck), also across a timeout
   kCounterJump,      // jump larger than max_counter_jump (lost frames), or a counter above its wrap
+  kSyncing,          // counter moving, but not yet sync_frames in a row: held back
 };
 
 const char* to_string(E2eStatus status);
@@ -76,10 +90,18 @@ class E2eReceiver {
  public:
   E2eReceiver(const MessageCodec& codec, const E2eConfig& config);  // throws std::invalid_argument
   E2eStatus check(std::span<const std::uint8_t> data) noexcept;
-  void reset() noexcept;  // forget the counter seed (after a timeout)
+  // After a timeout: the next frame whose counter differs from the last one
+  // seen starts a new run of sync_frames (lost frames make any jump plausible
+  // there); the last counter itself is kept, so a stuck sender stays rejected.
+  void resynchronise() noexcept;
+
  private:
+  E2eStatus start_sync(std::uint64_t counter) noexcept;
+
   detail::E2eLayout layout_;
-  std::optional<std::uint64_t> last_counter_;
+  std::optional<std::uint64_t> last_counter_;  // of the last frame with a valid checksum
+  std::uint32_t sync_remaining_ = 0;  // moving-counter frames still needed before accepting
+  bool awaiting_new_counter_ = false;  // after resynchronise(): any moved counter starts a run
 };
 
 class E2eTransmitter {

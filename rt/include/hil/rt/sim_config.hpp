@@ -82,7 +82,7 @@ struct InputSignalConfig {
 
 struct InputMessageConfig {
   std::string message;
-  std::optional<double> timeout_ms;  // default: 3 cycle times from the DBC
+  std::optional<double> timeout_ms;  // default: 3.5 cycle times from the DBC
   dbc::E2eConfig e2e;
   std::vector<InputSignalConfig> signals;
   int line = 0;

@@ -34,7 +34,8 @@ struct RxStats {
   std::uint64_t checksum_errors = 0;
   std::uint64_t counter_errors = 0;
   std::uint64_t non_finite = 0;        // decoded values that were NaN/inf (float signals)
-  std::uint64_t saturated_out = 0;     // transmitted values clamped to the signal range
+  std::uint64_t saturated_out = 0;     // transmitted measurements (and constants) clamped to
+                                       // their signal's range; diagnostics are counted apart
   std::uint64_t timeouts = 0;          // transitions of any input message into timeout
   std::uint32_t inputs_timed_out = 0;  // bit i set: received message i is in timeout now
   // Added by the rt work (after the fields above, which keep their meaning):
@@ -42,6 +43,12 @@ struct RxStats {
   std::uint64_t ignored = 0;        // known DBC messages that are no input (or remote frames)
   std::uint64_t send_failed = 0;    // Bus::send() results kDropped / kInvalid
   std::uint64_t fault_dropped = 0;  // frames withheld by fault injection (drop, delay overflow)
+  // Frames that passed every check but were held back while their E2E counter
+  // check resynchronised (first frames, after a timeout or a jump): not faults.
+  std::uint64_t sync_held = 0;
+  // Diagnostic outputs (SIM_Status: loop latency, state, ...) clamped to their
+  // signal's range; a latency above the signal's ceiling is normal on a busy host.
+  std::uint64_t saturated_diagnostics = 0;
   // Rejected frames, all causes (what SIM_Status.RxRejected counts).
   std::uint64_t rejected() const {
     return unknown_id + wrong_length + checksum_errors + counter_errors + non_finite + out_of_range;
