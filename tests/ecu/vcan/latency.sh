@@ -26,6 +26,7 @@ bound = 2 * period + base["p99_us"]
 # +0.45 periods with a third of the deadlines missed), so an answer a tick late fails
 # on any machine.
 verdict.judge([
+    *verdict.rejection_checks(stats, {}),
     (f"p99 {sim['p99_us']:.1f} us <= 2 periods + baseline p99 = {bound:.1f} us",
      sim["p99_us"] <= bound, True),
     (f"p50 {sim['p50_us']:.1f} us <= 1 period + baseline p50 = {period + base['p50_us']:.1f} us",

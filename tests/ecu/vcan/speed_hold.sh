@@ -11,13 +11,15 @@ python3 - "$out/hil-ecu.json" "$out/hil-sim.log" <<'PY'
 import json, sys
 import verdict
 r = json.load(open(sys.argv[1]))
+stats = verdict.sim_stats(sys.argv[2])
 print(f"reached at {r['speed_reached_s']:.2f} s, judged {r['speed_hold_s']:.2f} s, "
       f"mean {r['speed_hold_mean_mps']:.3f} m/s, max error {r['speed_hold_max_error_mps']:.3f} m/s")
 verdict.judge([
+    *verdict.rejection_checks(stats, {}),
     ("SIM_Status seen by hil-ecu", bool(r["sim_status_seen"]), False),
     ("20 m/s reached", r["speed_reached_s"] >= 0, True),
     (f"held {r['speed_hold_s']:.2f} s >= 10 s", r["speed_hold_s"] >= 10.0, True),
     (f"max error {r['speed_hold_max_error_mps']:.3f} m/s <= 2 % of 20 m/s",
      r["speed_hold_max_error_mps"] <= 0.02 * 20.0, True),
-], verdict.overload(verdict.sim_stats(sys.argv[2]), expected_timeouts=3), "speed hold within 2 %")
+], verdict.overload(stats, expected_timeouts=3), "speed hold within 2 %")
 PY

@@ -46,16 +46,19 @@ def run(path):
     return statistics.median(slip), max(slip), accel
 out = sys.argv[1]
 plain, tc = run(f"{out}/plain.csv"), run(f"{out}/traction.csv")
-machine = [verdict.overload(verdict.sim_stats(f"{out}/{name}.sim.log"), expected_timeouts=3)
-           for name in ("plain", "traction")]
+stats = [verdict.sim_stats(f"{out}/{name}.sim.log") for name in ("plain", "traction")]
+never_excused = [check for s in stats for check in verdict.rejection_checks(s, {})]
+machine = [verdict.overload(s, expected_timeouts=3) for s in stats]
 machine = "; ".join(m for m in machine if m) or None
 if plain is None or tc is None:
-    verdict.judge([("100 states or more at >= 3 m/s under torque in both runs", False, True)],
+    verdict.judge([*never_excused,
+                   ("100 states or more at >= 3 m/s under torque in both runs", False, True)],
                   machine, "")
 for name, r in (("without", plain), ("with", tc)):
     print(f"{name} traction control: slip median {r[0]:.3f}, max {r[1]:.3f}, "
           f"acceleration {r[2]:.2f} m/s^2")
 verdict.judge([
+    *never_excused,
     (f"without traction control the wheels spin: median slip {plain[0]:.3f} > 0.3",
      plain[0] > 0.3, True),
     (f"traction control holds the 0.1 target: median slip {tc[0]:.3f} <= 0.15",

@@ -1,40 +1,78 @@
 """The verdict of a vcan integration test, shared by its scripts.
 
 A check that holds passes. A check that fails is a failure, unless it is excusable
-and hil-sim's own statistics show that the machine, not hil-sim, broke the run
-(hil-sim counts every missed deadline, input timeout and kernel drop): then the run
-is reported SKIPPED with the reason, never passed. A check that cannot be judged
-(None) is said so.
+and there is evidence that the machine, not hil-sim, broke the run: hil-sim counted
+missed deadlines, input timeouts the test did not cause or kernel drops, while its
+own compute time per tick stayed below half a period and it rejected no valid frame
+(hil-sim produces exactly that evidence itself when it ticks too slowly or rejects
+good frames, so without those two conditions nothing is excused). An excused run is
+reported SKIPPED with the reason, never passed. A check that cannot be judged (None)
+makes the run a skip too, never a pass. Some checks are never excused: each fault
+the test injects is counted exactly once under its cause (rejection_checks).
 """
 import re
 import sys
+
+# The causes of hil-sim's "rejected:" line, in its order.
+CAUSES = ("unknown id", "wrong length", "checksum", "counter", "non-finite", "out of range")
 
 
 def sim_stats(log_path):
     """Counters from hil-sim's final statistics."""
     text = open(log_path).read()
 
-    def number(pattern):
+    def number(pattern, kind=int):
         found = re.search(pattern, text)
         assert found, f"{log_path}: no '{pattern}' in hil-sim's final statistics"
-        return int(found.group(1))
+        return kind(found.group(1))
 
     ticks = number(r"(\d+) ticks executed")
     misses = number(r"deadline misses: (\d+)")
+    rejected = re.search(r"rejected: (\d+) \(" + ", ".join(c + r" (\d+)" for c in CAUSES) + r"\)",
+                         text)
+    assert rejected, f"{log_path}: no 'rejected:' line in hil-sim's final statistics"
     return {
         "periods": ticks + misses,
         "misses": misses,
+        "period_us": number(r"period ([\d.]+) us", float),
+        "compute_max_us": number(r"compute per tick: max ([\d.]+) us", float),
         "timeouts": number(r"timeouts: (\d+)"),
         "rx_dropped": number(r"rx dropped by kernel (\d+)"),
+        "rejected": int(rejected.group(1)),
+        "rejected_by": dict(zip(CAUSES, map(int, rejected.groups()[1:]))),
         "text": text,
     }
 
 
-def overload(stats, expected_timeouts, max_miss_fraction=None):
-    """Why the machine broke the run, or None. expected_timeouts: the input timeouts the
-    test caused itself (every input times out once when the ECU side stops before
-    hil-sim; an injected silence adds one). Any other timeout means the ECU's frames
-    arrived more than a timeout late: the machine stalled the sender or hil-sim."""
+def rejection_checks(stats, injected):
+    """Never-excused checks: each injected fault counted exactly once under its cause
+    (injected: cause -> frames, causes as in CAUSES), nothing else rejected, so no valid
+    frame was rejected."""
+    unknown = set(injected) - set(CAUSES)
+    assert not unknown, f"unknown causes {unknown}"
+    checks = [(f"rejected for {cause}: {stats['rejected_by'][cause]} == "
+               f"{injected.get(cause, 0)} injected",
+               stats["rejected_by"][cause] == injected.get(cause, 0), False) for cause in CAUSES]
+    valid_rejected = stats["rejected"] - sum(injected.values())
+    checks.append((f"valid frames rejected: {valid_rejected} == 0", valid_rejected == 0, False))
+    return checks
+
+
+def overload(stats, expected_timeouts, injected=None, max_miss_fraction=None):
+    """Why the machine broke the run, or None when it cannot be blamed.
+    expected_timeouts: the input timeouts the test caused itself (every input times out
+    once when the ECU side stops before hil-sim; an injected silence adds one).
+    injected: the faults the test injected, as for rejection_checks."""
+    injected = injected or {}
+    half_period = stats["period_us"] / 2
+    if stats["compute_max_us"] >= half_period:
+        print(f"not excusable: hil-sim's compute per tick reached {stats['compute_max_us']:.1f} "
+              f"us, half a period is {half_period:.1f} us")
+        return None
+    if stats["rejected"] != sum(injected.values()):
+        print(f"not excusable: hil-sim rejected {stats['rejected']} frames where "
+              f"{sum(injected.values())} faults were injected")
+        return None
     reasons = []
     if stats["timeouts"] > expected_timeouts:
         reasons.append(f"{stats['timeouts']} input timeouts where the test caused "
@@ -57,4 +95,8 @@ def judge(checks, machine_fault, ok_text):
         sys.exit(77)
     if failed:
         sys.exit("FAIL: " + "; ".join(failed))
+    not_judged = [text for text, result, _ in checks if result is None]
+    if not_judged:
+        print("SKIPPED: not judged: " + "; ".join(not_judged))
+        sys.exit(77)
     print("OK: " + ok_text)
