@@ -65,6 +65,7 @@ void PeriodicLoop::run(TickHandler& handler, const std::atomic<bool>& stop,
     const std::int64_t compute = clock_.now_ns() - wake;
     stats_.compute_last_ns = compute;
     stats_.compute_max_ns = std::max(stats_.compute_max_ns, compute);
+    if (2 * compute >= period) ++stats_.compute_over_half_period;
     ++tick;
     deadline += period;
   }

@@ -60,6 +60,7 @@ void fill_stats_message(const rt::Snapshot& snapshot, const MonitorCounters& mon
   message.latency_p999_ns = latency_percentile_ns(histogram, 0.999, loop.latency_max_ns);
   message.compute_last_ns = loop.compute_last_ns;
   message.compute_max_ns = loop.compute_max_ns;
+  message.compute_over_half_period = static_cast<std::int64_t>(loop.compute_over_half_period);
   message.latency_bin_count = static_cast<std::int32_t>(histogram.size());
   message.latency_histogram_us.resize(histogram.size());
   std::transform(histogram.begin(), histogram.end(), message.latency_histogram_us.begin(), as_i32);

@@ -5,7 +5,11 @@ and there is evidence that the machine, not hil-sim, broke the run: hil-sim coun
 missed deadlines, input timeouts the test did not cause or kernel drops, while its
 own compute time per tick stayed below half a period and it rejected no valid frame
 (hil-sim produces exactly that evidence itself when it ticks too slowly or rejects
-good frames, so without those two conditions nothing is excused). An excused run is
+good frames, so without those two conditions nothing is excused). "Stayed below"
+allows one tick in a thousand at or above half a period: inside a virtual machine
+the host takes the CPU away mid-tick now and then (stalls over 100 ms are measured
+here), which no clock in the guest can tell from compute; a hil-sim that is too
+slow for its period is slow in most ticks. An excused run is
 reported SKIPPED with the reason, never passed. A check that cannot be judged (None)
 makes the run a skip too, never a pass. Some checks are never excused: each fault
 the test injects is counted exactly once under its cause (rejection_checks).
@@ -36,6 +40,8 @@ def sim_stats(log_path):
         "misses": misses,
         "period_us": number(r"period ([\d.]+) us", float),
         "compute_max_us": number(r"compute per tick: max ([\d.]+) us", float),
+        "compute_over_half": number(r"(\d+) ticks at half a period or more"),
+        "ticks": ticks,
         "timeouts": number(r"timeouts: (\d+)"),
         "rx_dropped": number(r"rx dropped by kernel (\d+)"),
         "rejected": int(rejected.group(1)),
@@ -64,10 +70,10 @@ def overload(stats, expected_timeouts, injected=None, max_miss_fraction=None):
     once when the ECU side stops before hil-sim; an injected silence adds one).
     injected: the faults the test injected, as for rejection_checks."""
     injected = injected or {}
-    half_period = stats["period_us"] / 2
-    if stats["compute_max_us"] >= half_period:
-        print(f"not excusable: hil-sim's compute per tick reached {stats['compute_max_us']:.1f} "
-              f"us, half a period is {half_period:.1f} us")
+    if stats["compute_over_half"] > 0.001 * stats["ticks"]:
+        print(f"not excusable: hil-sim's compute took half a period or more in "
+              f"{stats['compute_over_half']} of {stats['ticks']} ticks (max "
+              f"{stats['compute_max_us']:.1f} us)")
         return None
     if stats["rejected"] != sum(injected.values()):
         print(f"not excusable: hil-sim rejected {stats['rejected']} frames where "

@@ -149,6 +149,7 @@ std::unique_ptr<MessageColumns> stats_columns() {
   t->add("latency_p999_ns", &M::latency_p999_ns);
   t->add("compute_last_ns", &M::compute_last_ns);
   t->add("compute_max_ns", &M::compute_max_ns);
+  t->add("compute_over_half_period", &M::compute_over_half_period);
   t->add("frames_in", &M::frames_in);
   t->add("frames_out", &M::frames_out);
   t->add("rejected_unknown_id", &M::rejected_unknown_id);

@@ -23,6 +23,9 @@ struct LoopStats {
   std::int64_t latency_last_ns = 0;
   std::int64_t compute_last_ns = 0;
   std::int64_t compute_max_ns = 0;
+  // Ticks whose compute took half a period or more: hil-sim too slow for its period,
+  // or, where rare, the host taking the CPU away mid-tick.
+  std::uint64_t compute_over_half_period = 0;
   std::array<std::uint32_t, kLatencyBins> latency_histogram_us{};
 };
 
