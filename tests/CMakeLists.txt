@@ -3,6 +3,6 @@
 if(HIL_FUZZ)
   add_custom_target(fuzz)  # fuzz targets add themselves: add_dependencies(fuzz <target>)
 endif()
-foreach(dir support model tire sevendof dbc can rt lcm ecu systemd)
+foreach(dir support model tire sevendof dbc can rt lcm ecu sim systemd)
   add_subdirectory(${dir})
 endforeach()

@@ -163,7 +163,13 @@ class EngineRig {
   dbc::Database database;
   ModelDouble model;
   can::VirtualMedium medium;
-  can::VirtualBus sim_bus{medium};
+  // Room for more than one tick's receive bound (1024 frames), so a test can flood it.
+  static can::VirtualBusOptions roomy() {
+    can::VirtualBusOptions options;
+    options.receive_queue_capacity = 4096;
+    return options;
+  }
+  can::VirtualBus sim_bus{medium, roomy()};
   can::VirtualBus ecu_bus{medium};
   std::unique_ptr<Handoff> handoff;
   std::unique_ptr<Engine> engine;

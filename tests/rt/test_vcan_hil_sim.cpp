@@ -59,7 +59,7 @@ TEST(HilSimOnVcan, CommandedTorqueAcceleratesTheVehicleInTheWheelSpeedFrames) {
   const std::string config_dir = (source_dir() / "config").string();
   yaml.replace(yaml.find("dbc: hil.dbc"), 12, "dbc: " + config_dir + "/hil.dbc");
   yaml.replace(yaml.find("vehicle: vehicles/"), 18, "vehicle: " + config_dir + "/vehicles/");
-  yaml.replace(yaml.find("# timeout_ms: 30"), 16, "timeout_ms: 200");
+  yaml.replace(yaml.find("# timeout_ms: 35"), 16, "timeout_ms: 200");
   const std::filesystem::path config_file = dir / "hil.yaml";
   std::ofstream(config_file) << yaml;
   const SimConfig config = load_sim_config(config_file);

@@ -19,7 +19,7 @@ void print_final_report(std::ostream& out, const rt::Snapshot& s, const rt::SimC
   out << "  wake-up latency: p50 " << latency.p50_us << " us, p99 " << latency.p99_us
       << " us, p99.9 " << latency.p999_us << " us, max " << latency.max_us << " us\n";
   out << "  compute per tick: max " << static_cast<double>(s.loop.compute_max_ns) / 1000.0
-      << " us\n";
+      << " us, " << s.loop.compute_over_half_period << " ticks at half a period or more\n";
   out << "  frames: in " << rx.frames_in << ", out " << rx.frames_out << ", send failed "
       << rx.send_failed << ", withheld by fault injection " << rx.fault_dropped << "\n";
   out << "  rejected: " << rx.rejected() << " (unknown id " << rx.unknown_id << ", wrong length "

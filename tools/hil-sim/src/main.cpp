@@ -160,7 +160,7 @@ int run(const Options& options) {
     hil::can::SocketCanOptions bus_options;
     bus_options.interface = config.interface;
     // The kernel drops every identifier the configuration does not read, so a flood
-    // of foreign traffic costs the loop nothing (issue 5's exact-ID filters).
+    // of foreign traffic costs the loop nothing.
     for (const auto& input : config.inputs) {
       if (const hil::dbc::Message* message = database.find(input.message)) {
         bus_options.receive_ids.push_back({message->id, message->extended});

@@ -1,0 +1,89 @@
+// hil-sim's exit statuses, as systemd and scripts see them: 0 for a valid --check,
+// 2 for a bad command line, 3 for an unusable configuration, 5 for an interface
+// that cannot be opened (no SocketCAN here, or no such interface).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace hil::sim::test {
+namespace {
+
+struct ToolRun {
+  int status = -1;
+  std::string out;  // stdout and stderr
+};
+
+ToolRun run(const std::string& arguments) {
+  ToolRun r;
+  const std::string command = std::string(HIL_SIM_BINARY) + " " + arguments + " 2>&1";
+  std::FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
+  const int status = pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::string kConfig = std::string(HIL_TEST_SOURCE_DIR) + "/config/hil.yaml";
+
+// A copy of the default configuration beside the original (its relative paths
+// still resolve), with one text replaced.
+std::string config_with(const std::string& from, const std::string& to) {
+  std::ifstream in(kConfig);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  const std::string path = std::string(HIL_TEST_SOURCE_DIR) + "/config/test_cli_" +
+                           std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                           "_" + std::to_string(std::hash<std::string>{}(to)) + ".yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(HilSimCli, CheckOfTheDefaultConfigurationSucceedsWithoutABus) {
+  const ToolRun r = run("--config " + kConfig + " --check");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("configuration valid (3 inputs"), std::string::npos) << r.out;
+}
+
+TEST(HilSimCli, BadCommandLinesExitTwo) {
+  for (const char* args : {"--no-such-option", "--config", "--period-us x --config c.yaml",
+                           "--config c.yaml --no-lcm --lcm-can"}) {
+    const ToolRun r = run(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.out;
+  }
+}
+
+TEST(HilSimCli, UnusableConfigurationsExitThreeNamingTheFileAndLine) {
+  const ToolRun missing = run("--config /nonexistent/hil.yaml --check");
+  EXPECT_EQ(missing.status, 3) << missing.out;
+  EXPECT_NE(missing.out.find("/nonexistent/hil.yaml"), std::string::npos) << missing.out;
+
+  const std::string broken = config_with("max_counter_jump: 3}", "max_counter_jump: 30}");
+  const ToolRun range = run("--config " + broken + " --check");
+  std::filesystem::remove(broken);
+  EXPECT_EQ(range.status, 3) << range.out;
+  EXPECT_NE(range.out.find(broken + ":"), std::string::npos) << range.out;
+  EXPECT_NE(range.out.find("max_counter_jump"), std::string::npos) << range.out;
+
+  const std::string unknown = config_with("input: drive_torque_fl}", "input: drive_torque_xx}");
+  const ToolRun signal = run("--config " + unknown);  // also without --check: before any bus
+  std::filesystem::remove(unknown);
+  EXPECT_EQ(signal.status, 3) << signal.out;
+}
+
+TEST(HilSimCli, AnInterfaceThatCannotBeOpenedExitsFive) {
+  const ToolRun r = run("--config " + kConfig + " --interface hilnosuch0 --no-lcm --duration 1");
+  EXPECT_EQ(r.status, 5) << r.out;
+  EXPECT_NE(r.out.find("hilnosuch0"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace hil::sim::test
