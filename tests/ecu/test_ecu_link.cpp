@@ -10,6 +10,7 @@
 #include "ecu_link.hpp"
 #include "hil/can/virtual_bus.hpp"
 #include "hil/dbc/database.hpp"
+#include "silence_tracker.hpp"
 
 namespace hil::ecu {
 namespace {
@@ -243,6 +244,65 @@ TEST_F(EcuLinkTest, RecordsInputTimeoutEdgesFromSimStatus) {
   EXPECT_EQ(link_.timeout_edges()[1].at_ns, 300);
   EXPECT_EQ(link_.feedback().rx_rejected, 17);
   EXPECT_EQ(link_.feedback().sim_state, 1);
+}
+
+TEST(SilenceRecord, ReactionTicksCountAcrossTheTickCountersWrap) {
+  SilenceRecord r;
+  EXPECT_EQ(r.reaction_ticks(), -1);
+  r.last_accepted_tick = 1000;
+  EXPECT_EQ(r.reaction_ticks(), -1);
+  r.timed_out_tick = 1036;
+  EXPECT_EQ(r.reaction_ticks(), 36);
+  r.last_accepted_tick = 65530;  // TickCounter wrapped between the two
+  r.timed_out_tick = 30;
+  EXPECT_EQ(r.reaction_ticks(), 36);
+  EXPECT_EQ(r.detect_ms(), -1.0);
+  r.last_frame_before_ns = 2'000'000;
+  r.timed_out_seen_ns = 38'500'000;
+  EXPECT_DOUBLE_EQ(r.detect_ms(), 36.5);
+}
+
+// SIM_Status as hil-sim sends it: EchoCounter 0..3, SimState 4..7, TickCounter 8..23,
+// its own counter 56..59, InputsTimedOut 60..63.
+can::Frame sim_status(unsigned echo, unsigned tick, unsigned timed_out, unsigned counter) {
+  can::Frame f;
+  f.id = 528;
+  f.len = 8;
+  set_bits(f, 0, 4, echo);
+  set_bits(f, 4, 4, timed_out ? 4 : 1);
+  set_bits(f, 8, 16, tick);
+  set_bits(f, 56, 4, counter);
+  set_bits(f, 60, 4, timed_out);
+  return f;
+}
+
+TEST_F(EcuLinkTest, SilenceTrackerMeasuresTheReactionInTheSimulatorsTicks) {
+  SilenceTracker silences(1);
+  unsigned counter = 0;
+  std::int64_t now = 0;
+  const auto status = [&](unsigned echo, unsigned tick, unsigned timed_out) {
+    sim_side_.send(sim_status(echo, tick, timed_out, counter++ & 0x0F));
+    now += 1'000'000;
+    link_.receive(ecu_side_, now);
+    silences.update(link_);
+  };
+  status(4, 65500, 0);  // synchronises the counter check: held back
+  status(4, 65501, 0);
+  status(5, 65502, 0);  // hil-sim accepted TorqueCmd counter 5 in tick 65502
+  silences.start(now, now - 500'000, 5);
+  silences.start(now, now, 6);  // beyond the capacity: not recorded
+  for (unsigned t = 65503; t < 65502 + 36; ++t) status(5, t & 0xFFFF, 0);
+  EXPECT_EQ(silences.records()[0].timed_out_seen_ns, -1);
+  status(5, (65502 + 36) & 0xFFFF, 1);  // in timeout 36 ticks later, past the wrap
+  ASSERT_EQ(silences.records().size(), 1U);
+  const SilenceRecord& r = silences.records()[0];
+  EXPECT_EQ(r.last_accepted_tick, 65502);
+  EXPECT_EQ(r.reaction_ticks(), 36);
+  EXPECT_FALSE(r.recovered());
+  status(6, (65502 + 40) & 0xFFFF, 1);
+  EXPECT_FALSE(r.recovered());
+  status(7, (65502 + 41) & 0xFFFF, 0);
+  EXPECT_TRUE(r.recovered());
 }
 
 }  // namespace

@@ -14,6 +14,7 @@ add_library(hil_ecu_core STATIC
   fault_injector.cpp
   periodic_ticker.cpp
   protected_message.cpp
+  silence_tracker.cpp
   speed_controller.cpp
   speed_hold_monitor.cpp
   traction_controller.cpp

@@ -23,6 +23,7 @@
 #include "hil/can/socketcan_bus.hpp"
 #include "hil/dbc/database.hpp"
 #include "periodic_ticker.hpp"
+#include "silence_tracker.hpp"
 #include "speed_hold_monitor.hpp"
 
 namespace {
@@ -64,18 +65,6 @@ class StdinFaults {
   std::thread thread_;
   std::mutex mutex_;
   std::vector<std::string> lines_;
-};
-
-// One silence of ECU_TorqueCmd and how hil-sim reacted, in the simulator's ticks
-// (SIM_Status.TickCounter) so that scheduling delays on the ECU side do not count.
-struct SilenceRecord {
-  std::int64_t started_ns = -1;
-  std::int64_t last_frame_before_ns = -1;
-  std::uint8_t last_counter = 0;
-  std::int32_t last_accepted_tick = -1;  // tick that accepted the last TorqueCmd before silence
-  std::int32_t timed_out_tick = -1;      // first tick reporting the torque input in timeout
-  std::int64_t timed_out_seen_ns = -1;
-  std::int64_t recovered_seen_ns = -1;
 };
 
 std::string json_escape(const std::string& text) {
@@ -268,8 +257,7 @@ int main(int argc, char** argv) {
   StdinFaults stdin_faults;
   if (faults_stdin) stdin_faults.start();
   std::vector<std::string> typed;
-  std::vector<SilenceRecord> silences;
-  silences.reserve(256);
+  hil::ecu::SilenceTracker silences;
   std::size_t next_fault = 0;
   hil::ecu::SpeedHoldMonitor hold(behaviour.target_speed_mps, tolerance, settle_s);
 
@@ -284,9 +272,9 @@ int main(int argc, char** argv) {
     link->faults().start(fault, now_ms);
     const bool silences_torque = fault.kind == hil::ecu::FaultKind::kSilence &&
                                  (fault.message == "all" || fault.message == "ECU_TorqueCmd");
-    if (silences_torque && silences.size() < silences.capacity()) {
-      silences.push_back({now_ns, link->last_sent_ns(hil::ecu::EcuLink::kTorque),
-                          link->last_torque_counter(), -1, -1, -1, -1});
+    if (silences_torque) {
+      silences.start(now_ns, link->last_sent_ns(hil::ecu::EcuLink::kTorque),
+                     link->last_torque_counter());
     }
   };
 
@@ -314,22 +302,7 @@ int main(int argc, char** argv) {
       }
       typed.clear();
     }
-    for (auto& silence : silences) {
-      const bool torque_timed_out = (link->feedback().inputs_timed_out & 1U) != 0;
-      if (silence.timed_out_seen_ns < 0) {
-        for (const auto& edge : link->timeout_edges()) {
-          if (edge.at_ns >= silence.started_ns && (edge.inputs_timed_out & 1U) != 0) {
-            silence.timed_out_seen_ns = edge.at_ns;
-            silence.timed_out_tick = edge.tick;
-            silence.last_accepted_tick = link->echo_first_tick(silence.last_counter);
-            break;
-          }
-        }
-      } else if (silence.timed_out_seen_ns >= 0 && silence.recovered_seen_ns < 0 &&
-                 !torque_timed_out) {
-        silence.recovered_seen_ns = link->feedback().status_ns;
-      }
-    }
+    silences.update(*link);
     link->set_command(ecu->update(link->feedback(), now_ns, dt_s > 0.0 ? dt_s : 1e-3));
     link->transmit_due(*bus, elapsed_ms, now_ns);
     if (behaviour.mode == hil::ecu::BehaviourMode::kSpeed &&
@@ -407,23 +380,16 @@ int main(int argc, char** argv) {
   field("faults", faults_json);
   field("faults_not_applicable", std::to_string(link->faults().not_applicable()));
   std::string silence_json = "[";
-  for (std::size_t i = 0; i < silences.size(); ++i) {
-    const auto& s = silences[i];
-    const auto ms = [](std::int64_t from, std::int64_t to) {
-      return from >= 0 && to >= 0 ? static_cast<double>(to - from) * 1e-6 : -1.0;
-    };
-    const double detect_ms = ms(s.last_frame_before_ns, s.timed_out_seen_ns);
-    const bool ticks_known = s.timed_out_tick >= 0 && s.last_accepted_tick >= 0;
-    const int reaction_ticks =
-        ticks_known ? (s.timed_out_tick - s.last_accepted_tick + 65536) % 65536 : -1;
+  for (std::size_t i = 0; i < silences.records().size(); ++i) {
+    const hil::ecu::SilenceRecord& s = silences.records()[i];
     std::printf(
         "  silence %zu: torque timeout reported %d simulator ticks after it accepted the "
         "last TorqueCmd (%.1f ms after sending it, on this side)%s\n",
-        i, reaction_ticks, detect_ms, s.timed_out_seen_ns < 0 ? " (never reported)" : "");
+        i, s.reaction_ticks(), s.detect_ms(), s.timed_out_seen_ns < 0 ? " (never reported)" : "");
     silence_json += std::string(i ? ", " : "") +
-                    "{\"timeout_reported_ms\": " + std::to_string(detect_ms) +
-                    ", \"reaction_ticks\": " + std::to_string(reaction_ticks) +
-                    ", \"recovered\": " + (s.recovered_seen_ns >= 0 ? "true" : "false") + "}";
+                    "{\"timeout_reported_ms\": " + std::to_string(s.detect_ms()) +
+                    ", \"reaction_ticks\": " + std::to_string(s.reaction_ticks()) +
+                    ", \"recovered\": " + (s.recovered() ? "true" : "false") + "}";
   }
   silence_json += "]";
   field("silences", silence_json);
