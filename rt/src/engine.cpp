@@ -552,4 +552,15 @@ void validate_sim_config(const SimConfig& config, const dbc::Database& database)
   (void)compile_signal_plan(config, database);
 }
 
+can::BusOptions required_bus_options(const SimConfig& config, const dbc::Database& database) {
+  const SignalPlan plan = compile_signal_plan(config, database);
+  can::BusOptions options;
+  for (const RxMessage& rx : plan.rx) {
+    options.receive_ids.push_back({rx.message->id, rx.message->extended});
+    options.fd = options.fd || rx.message->fd;
+  }
+  for (const TxMessage& tx : plan.tx) options.fd = options.fd || tx.message->fd;
+  return options;
+}
+
 }  // namespace hil::rt

@@ -158,14 +158,11 @@ int run(const Options& options) {
   std::unique_ptr<hil::can::SocketCanBus> bus;
   try {
     hil::can::SocketCanOptions bus_options;
-    bus_options.interface = config.interface;
     // The kernel drops every identifier the configuration does not read, so a flood
     // of foreign traffic costs the loop nothing.
-    for (const auto& input : config.inputs) {
-      if (const hil::dbc::Message* message = database.find(input.message)) {
-        bus_options.receive_ids.push_back({message->id, message->extended});
-      }
-    }
+    static_cast<hil::can::BusOptions&>(bus_options) =
+        hil::rt::required_bus_options(config, database);
+    bus_options.interface = config.interface;
     bus = std::make_unique<hil::can::SocketCanBus>(bus_options);
   } catch (const std::exception& e) {
     std::cerr << "hil-sim: " << e.what() << "\n";

@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "hil/can/bus.hpp"
+#include "hil/can/bus_options.hpp"
 #include "hil/dbc/database.hpp"
 #include "hil/model/vehicle_model.hpp"
 #include "hil/rt/handoff.hpp"
@@ -23,6 +24,11 @@ namespace hil::rt {
 
 // Checks a configuration against its DBC; throws ConfigError naming the YAML line.
 void validate_sim_config(const SimConfig& config, const dbc::Database& database);
+
+// What the bus must be opened with for this configuration: exact-ID receive filters
+// for the input messages (the kernel drops every other ID), and CAN FD when any
+// message received or sent is an FD frame. Throws ConfigError as validate_sim_config.
+can::BusOptions required_bus_options(const SimConfig& config, const dbc::Database& database);
 
 class Engine final : public TickHandler {
  public:
