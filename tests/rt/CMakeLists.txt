@@ -1,7 +1,7 @@
 hil_gtest(NAME test_rt_loop SOURCES test_periodic_loop.cpp test_handoff.cpp test_latency_summary.cpp
           LIBS hil_rt)
 hil_gtest(NAME test_rt_engine SOURCES test_engine.cpp test_engine_e2e.cpp test_engine_commands.cpp
-          test_signal_map.cpp
+          test_engine_frame_kinds.cpp test_signal_map.cpp
           LIBS hil_rt)
 hil_gtest(NAME test_rt_no_alloc SOURCES test_no_alloc.cpp LIBS hil_rt hil_test_counting)
 hil_gtest(NAME test_rt_vcan SOURCES test_vcan_hil_sim.cpp LIBS hil_rt LABELS vcan)

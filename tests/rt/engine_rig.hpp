@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -92,8 +93,12 @@ class EngineRig {
  public:
   explicit EngineRig(SimConfig cfg) : config(std::move(cfg)) {
     database = dbc::parse_file(config.dbc_file);
+    // Both ends opened as hil-sim opens its bus: CAN FD where the configuration has it.
+    const bool fd = required_bus_options(config, database).fd;
+    sim_bus.emplace(medium, roomy(fd));
+    ecu_bus.emplace(medium, roomy(fd));
     handoff = std::make_unique<Handoff>();
-    engine = std::make_unique<Engine>(config, database, model, sim_bus, *handoff);
+    engine = std::make_unique<Engine>(config, database, model, *sim_bus, *handoff);
   }
   EngineRig() : EngineRig(load_sim_config(source_dir() / "config" / "hil.yaml")) {}
 
@@ -111,7 +116,7 @@ class EngineRig {
     stats.missed_ticks += periods - 1;
     engine->on_tick(context, stats);
     std::array<can::Frame, 32> batch;
-    while (const std::size_t n = ecu_bus.receive(batch)) {
+    while (const std::size_t n = ecu_bus->receive(batch)) {
       for (std::size_t i = 0; i < n; ++i) seen.push_back({next_tick, batch[i]});
     }
     ++next_tick;
@@ -132,8 +137,8 @@ class EngineRig {
     }
     return *it->second;
   }
-  void ecu_send(const can::Frame& frame) { ecu_bus.send(frame); }
-  void ecu_send(const std::string& name) { ecu_bus.send(ecu(name).frame()); }
+  void ecu_send(const can::Frame& frame) { ecu_bus->send(frame); }
+  void ecu_send(const std::string& name) { ecu_bus->send(ecu(name).frame()); }
   // A frame whose counter the engine's check synchronises on and holds back (the
   // default sync_frames 1), so that the next frame of the message, sent in the same
   // period or later, is the first one applied.
@@ -164,13 +169,14 @@ class EngineRig {
   ModelDouble model;
   can::VirtualMedium medium;
   // Room for more than one tick's receive bound (1024 frames), so a test can flood it.
-  static can::VirtualBusOptions roomy() {
+  static can::VirtualBusOptions roomy(bool fd) {
     can::VirtualBusOptions options;
     options.receive_queue_capacity = 4096;
+    options.fd = fd;
     return options;
   }
-  can::VirtualBus sim_bus{medium, roomy()};
-  can::VirtualBus ecu_bus{medium};
+  std::optional<can::VirtualBus> sim_bus;
+  std::optional<can::VirtualBus> ecu_bus;
   std::unique_ptr<Handoff> handoff;
   std::unique_ptr<Engine> engine;
   LoopStats stats;

@@ -162,7 +162,7 @@ TEST(EngineCommands, AFloodIsTakenAtMost1024FramesPerTick) {
   rig.tick();
   EXPECT_EQ(rig.snapshot().rx.frames_in, 2500U);
   EXPECT_EQ(rig.snapshot().rx.unknown_id, 2500U);
-  EXPECT_EQ(rig.sim_bus.counters().rx_dropped_by_kernel, 0U);
+  EXPECT_EQ(rig.sim_bus->counters().rx_dropped_by_kernel, 0U);
 }
 
 }  // namespace
