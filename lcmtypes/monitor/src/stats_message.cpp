@@ -60,6 +60,7 @@ void fill_stats_message(const rt::Snapshot& snapshot, const MonitorCounters& mon
   message.latency_p999_ns = latency_percentile_ns(histogram, 0.999, loop.latency_max_ns);
   message.compute_last_ns = loop.compute_last_ns;
   message.compute_max_ns = loop.compute_max_ns;
+  message.compute_over_half_period = static_cast<std::int64_t>(loop.compute_over_half_period);
   message.latency_bin_count = static_cast<std::int32_t>(histogram.size());
   message.latency_histogram_us.resize(histogram.size());
   std::transform(histogram.begin(), histogram.end(), message.latency_histogram_us.begin(), as_i32);
@@ -77,6 +78,8 @@ void fill_stats_message(const rt::Snapshot& snapshot, const MonitorCounters& mon
   message.send_failed = as_i64(rx.send_failed);
   message.fault_dropped = as_i64(rx.fault_dropped);
   message.saturated_out = as_i64(rx.saturated_out);
+  message.saturated_diagnostics = as_i64(rx.saturated_diagnostics);
+  message.sync_held = as_i64(rx.sync_held);
   message.timeouts = as_i64(rx.timeouts);
   message.inputs_timed_out = static_cast<std::int32_t>(rx.inputs_timed_out);
 
