@@ -51,16 +51,26 @@ def sim_stats(log_path):
 
 
 def rejection_checks(stats, injected):
-    """Never-excused checks: each injected fault counted exactly once under its cause
-    (injected: cause -> frames, causes as in CAUSES), nothing else rejected, so no valid
-    frame was rejected."""
+    """Checks that each injected fault was counted exactly once under its cause
+    (injected: cause -> frames, causes as in CAUSES) and nothing else was rejected, so no
+    valid frame was. Never excused while the kernel delivered every frame. Frames the
+    kernel dropped (hil-sim counts them) can take injected faults with them or make the
+    next counter jump: then each count must lie within the drops of what was injected
+    (never excused), and only its exactness is excusable."""
     unknown = set(injected) - set(CAUSES)
-    assert not unknown, f"unknown causes {unknown}"
-    checks = [(f"rejected for {cause}: {stats['rejected_by'][cause]} == "
-               f"{injected.get(cause, 0)} injected",
-               stats["rejected_by"][cause] == injected.get(cause, 0), False) for cause in CAUSES]
+    assert unknown == set(), f"unknown causes {unknown}"
+    dropped = stats["rx_dropped"]
+    checks = []
+    for cause in CAUSES:
+        got, want = stats["rejected_by"][cause], injected.get(cause, 0)
+        checks.append((f"rejected for {cause}: {got} == {want} injected", got == want,
+                       dropped > 0))
+        if dropped > 0:
+            checks.append((f"rejected for {cause}: {got} within {dropped} kernel drops of "
+                           f"{want}", abs(got - want) <= dropped, False))
     valid_rejected = stats["rejected"] - sum(injected.values())
-    checks.append((f"valid frames rejected: {valid_rejected} == 0", valid_rejected == 0, False))
+    checks.append((f"valid frames rejected: {valid_rejected} == 0", valid_rejected == 0,
+                   dropped > 0))
     return checks
 
 
@@ -75,9 +85,12 @@ def overload(stats, expected_timeouts, injected=None, max_miss_fraction=None):
               f"{stats['compute_over_half']} of {stats['ticks']} ticks (max "
               f"{stats['compute_max_us']:.1f} us)")
         return None
-    if stats["rejected"] != sum(injected.values()):
+    # Rejections beyond the injected faults are valid frames rejected, unless frames the
+    # kernel dropped (counted) explain them.
+    if abs(stats["rejected"] - sum(injected.values())) > stats["rx_dropped"]:
         print(f"not excusable: hil-sim rejected {stats['rejected']} frames where "
-              f"{sum(injected.values())} faults were injected")
+              f"{sum(injected.values())} faults were injected and the kernel dropped "
+              f"{stats['rx_dropped']}")
         return None
     reasons = []
     if stats["timeouts"] > expected_timeouts:
