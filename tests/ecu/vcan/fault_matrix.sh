@@ -71,6 +71,6 @@ verdict.judge([
     (f"nothing else rejected for its checksum: {checksum} <= {burst}", checksum <= burst, False),
     ("foreign ids filtered by the kernel: unknown id 0",
      stats["rejected_by"]["unknown id"] == 0, False),
-    ("hil-ecu kept receiving SIM_Status to the end", bool(ecu["sim_status_seen"]), False),
+    ("hil-ecu received SIM_Status", bool(ecu["sim_status_seen"]), False),
 ], None, "every fault survived and counted; SIGTERM printed the statistics and exited 0")
 PY
