@@ -331,7 +331,8 @@ void Engine::State::step_model(const TickContext& context) {
   while (remaining > 0) {
     const std::uint32_t n = std::min(remaining, chunk);
     const double dt_s = static_cast<double>(n) * static_cast<double>(context.period_ns) * 1e-9;
-    if (model.step(commanded, dt_s) != model::StepStatus::kOk) ++snapshot.model_rejected_steps;
+    // A rejected step leaves the model as it was; the model counts it (published below).
+    (void)model.step(commanded, dt_s);
     remaining -= n;
   }
 }
