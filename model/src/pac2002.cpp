@@ -41,6 +41,20 @@ double magic_angle(double B, double C, double E, double x) {
   return C * std::atan(Bx - E * (Bx - std::atan(Bx)));
 }
 
+// Factor on My for the wheel's rolling direction, as MF-Tyre: with the rolling speed
+// Vr = (1 + kappa) |Vx|, sin(pi/2 Vr / VXLOW) while Vr <= VXLOW (down to a wheel spinning
+// backwards at about the same speed), -1 beyond that, 1 when rolling faster. kappa is the
+// caller's, before the KPUMIN/KPUMAX limits.
+double rolling_direction(const Pac2002Parameters& p, double kappa, double Vx_mps) {
+  const double speed = std::abs(Vx_mps);
+  if (!(p.VXLOW > 0.0) || speed == 0.0) return 1.0;
+  const double kappa_high = p.VXLOW / speed - 1.0;
+  const double kappa_low = -1.0 - p.VXLOW - kappa_high;
+  if (kappa > kappa_high) return 1.0;
+  if (kappa < kappa_low) return -1.0;
+  return std::sin(0.5 * std::numbers::pi * (kappa + 1.0) / (kappa_high + 1.0));
+}
+
 struct ClampedInput {
   double Fz_N;      // within FZMIN..FZMAX
   double low_load;  // Fz / FZMIN below FZMIN
@@ -139,8 +153,9 @@ std::optional<Pac2002ParameterError> find_parameter_error(const Pac2002Parameter
   return std::nullopt;
 }
 
-Pac2002Tire::Pac2002Tire(const Pac2002Parameters& parameters, std::string name)
-    : p_(parameters), q_(parameters), name_(std::move(name)) {
+Pac2002Tire::Pac2002Tire(const Pac2002Parameters& parameters, std::string name,
+                         Pac2002Equations equations)
+    : p_(parameters), q_(parameters), name_(std::move(name)), equations_(equations) {
   if (const auto error = find_parameter_error(p_)) {
     throw ConfigError("key '" + std::string(error->key) + "': " + std::string(error->reason));
   }
@@ -151,7 +166,9 @@ namespace {
 // The whole evaluation. Internal and instantiated once per use, so that it is inlined into
 // evaluate(), where the details other than the forces are dead and cost nothing.
 template <bool kWithPureMoment>
-Pac2002Details compute(const Pac2002Parameters& p, const Pac2002Quotients& q, const TireInput& in) {
+Pac2002Details compute(const Pac2002Parameters& p, const Pac2002Quotients& q, Pac2002Equations eq,
+                       const TireInput& in) {
+  const bool book = eq == Pac2002Equations::kBook;
   Pac2002Details d;
   if (!all_finite(in) || in.Fz_N <= 0.0) return d;  // wheel in the air or bad input
   const ClampedInput c = clamp_inputs(p, in);
@@ -167,13 +184,19 @@ Pac2002Details compute(const Pac2002Parameters& p, const Pac2002Quotients& q, co
   // Reversing: the slip angle stays the angle of the sliding velocity (Fy opposes Vy
   // either way); only the pneumatic trail changes side and My changes sign.
   const double sgn_Vx = c.Vx_mps < 0.0 ? -1.0 : 1.0;
-  const double alpha_star = std::tan(alpha);
+  // MF-Tyre / MFeval use the slip angle itself in the slip-angle terms; the book's
+  // alpha* = tan(alpha) only matters at large angles and when running backwards.
+  const double tan_alpha = std::tan(alpha);
+  const double alpha_star = book ? tan_alpha : alpha;
   // cos(alpha) = 1 / sqrt(1 + tan^2 alpha) for |alpha| < pi/2 (kAlphaBound_rad): one
   // transcendental call fewer.
-  const double cos_alpha = cos_atan(alpha_star);
-  const double gamma_x = gamma * p.LGAX;
-  const double gamma_y = gamma * p.LGAY;
-  const double gamma_z = gamma * p.LGAZ;
+  const double cos_alpha = cos_atan(tan_alpha);
+  // MFeval does not apply the MF 5.2 camber scaling factors LGAX, LGAY, LGAZ.
+  const double gamma_x = book ? gamma * p.LGAX : gamma;
+  const double gamma_y = book ? gamma * p.LGAY : gamma;
+  const double gamma_z = book ? gamma * p.LGAZ : gamma;
+  // MFeval limits the curvatures Ey, Et, Eyk to 1 but not Ex and Exa.
+  const auto curvature_x = [book](double E) { return book ? curvature(E) : E; };
 
   // Pure longitudinal slip.
   const double SHx = (p.PHX1 + p.PHX2 * dfz) * p.LHX;
@@ -182,7 +205,7 @@ Pac2002Details compute(const Pac2002Parameters& p, const Pac2002Quotients& q, co
   const double Cx = p.PCX1 * p.LCX;
   const double mu_x = (p.PDX1 + p.PDX2 * dfz) * (1.0 - p.PDX3 * gamma_x * gamma_x) * lmux;
   const double Dx = mu_x * Fz;
-  const double Ex = curvature((p.PEX1 + p.PEX2 * dfz + p.PEX3 * dfz * dfz) *
+  const double Ex = curvature_x((p.PEX1 + p.PEX2 * dfz + p.PEX3 * dfz * dfz) *
                               (1.0 - p.PEX4 * sgn(kappa_x)) * p.LEX);
   const double Kx = slip_stiffness_x(p, Fz, dfz);
   const double Bx = Kx / guarded(Cx * Dx);
@@ -229,7 +252,7 @@ Pac2002Details compute(const Pac2002Parameters& p, const Pac2002Quotients& q, co
 
   // Combined slip: Fx weighted by alpha.
   const double SHxa = p.RHX1;
-  const double Exa = curvature(p.REX1 + p.REX2 * dfz);
+  const double Exa = curvature_x(p.REX1 + p.REX2 * dfz);
   const double Cxa = p.RCX1;
   const double Bxa = p.RBX1 * cos_atan(p.RBX2 * kappa) * p.LXAL;
   const double Gxa0 = std::cos(magic_angle(Bxa, Cxa, Exa, SHxa));
@@ -254,12 +277,20 @@ Pac2002Details compute(const Pac2002Parameters& p, const Pac2002Quotients& q, co
   // Combined aligning moment: equivalent slip angles, and the moment arm s of Fx.
   const double Kx_over_Ky = Kx * per_Ky;
   const double kappa_equiv2 = Kx_over_Ky * Kx_over_Ky * kappa * kappa;
-  const double alpha_t_eq = std::sqrt(alpha_t * alpha_t + kappa_equiv2) * sgn(alpha_t);
-  const double alpha_r_eq = std::sqrt(alpha_r * alpha_r + kappa_equiv2) * sgn(alpha_r);
-  const double t = Dt * std::cos(magic_angle(Bt, Ct, Et, alpha_t_eq)) * cos_alpha;
+  // The book adds the angles as vectors; MF-Tyre (MFeval's A54, A55) adds their tangents.
+  const auto equivalent = [&](double a) {
+    if (book) return std::sqrt(a * a + kappa_equiv2) * sgn(a);
+    const double tan_a = std::tan(a);
+    return std::atan(std::sqrt(tan_a * tan_a + kappa_equiv2)) * sgn(a);
+  };
+  const double alpha_t_eq = equivalent(alpha_t);
+  const double alpha_r_eq = equivalent(alpha_r);
+  // MF-Tyre scales the trail by LFZO (found empirically by MFeval against TNO's solver).
+  const double t = Dt * std::cos(magic_angle(Bt, Ct, Et, alpha_t_eq)) * cos_alpha *
+                   (book ? 1.0 : p.LFZO);
   const double Mzr = Dr * cos_atan(Br * alpha_r_eq) * cos_alpha;
-  const double s =
-      R0 * (p.SSZ1 + p.SSZ2 * (Fy * q.per_Fz0) + (p.SSZ3 + p.SSZ4 * dfz) * gamma_z) * p.LS;
+  const double Fy_per_Fz0 = Fy * (book ? q.per_Fz0 : q.per_FNOMIN);
+  const double s = R0 * (p.SSZ1 + p.SSZ2 * Fy_per_Fz0 + (p.SSZ3 + p.SSZ4 * dfz) * gamma_z) * p.LS;
   const double Mz = -t * (Fy - SVyk) + Mzr + s * Fx;
 
   // Below VXLOW a slip angle computed from the wheel velocities loses meaning: fade Fy
@@ -275,10 +306,13 @@ Pac2002Details compute(const Pac2002Parameters& p, const Pac2002Quotients& q, co
   const double Mx =
       R0 * Fz * (p.QSX1 * p.LVMX - p.QSX2 * gamma + p.QSX3 * Fy_faded * q.per_FNOMIN) * p.LMX;
   const double Vx_ratio = c.Vx_mps * q.per_LONGVL;
-  const double My = -sgn_Vx * R0 * Fz *
+  // MF-Tyre's rolling resistance takes the load without the FZMAX limit, and follows
+  // the wheel's own rolling speed (1 + kappa) Vx, not Vx, through zero.
+  const double Fz_My = book ? Fz : std::max(in.Fz_N, Fz);
+  const double My = -sgn_Vx * R0 * Fz_My *
                     (p.QSY1 + p.QSY2 * Fx * q.per_FNOMIN + p.QSY3 * std::abs(Vx_ratio) +
                      p.QSY4 * Vx_ratio * Vx_ratio * Vx_ratio * Vx_ratio) *
-                    p.LMY * fade;
+                    p.LMY * fade * (book ? 1.0 : rolling_direction(p, in.kappa, c.Vx_mps));
 
   d.Fz_N = Fz;
   d.kappa = kappa;
@@ -310,11 +344,11 @@ Pac2002Details compute(const Pac2002Parameters& p, const Pac2002Quotients& q, co
 }  // namespace
 
 TireForces Pac2002Tire::evaluate(const TireInput& in) const {
-  return compute<false>(p_, q_, in).forces;
+  return compute<false>(p_, q_, equations_, in).forces;
 }
 
 Pac2002Details Pac2002Tire::evaluate_details(const TireInput& in) const {
-  return compute<true>(p_, q_, in);
+  return compute<true>(p_, q_, equations_, in);
 }
 
 double Pac2002Tire::longitudinal_stiffness_N(double Fz_N) const {

@@ -1,5 +1,7 @@
 // PAC2002 values worked by hand from the published equations (Pacejka, Tire and
-// Vehicle Dynamics 2nd ed., ch. 4.3.2; MSC "Using the PAC2002 tire model") for the
+// Vehicle Dynamics 2nd ed., ch. 4.3.2; MSC "Using the PAC2002 tire model"), so of the
+// book variant (Pac2002Equations::kBook; the default is checked against MFeval in
+// test_pac2002_mfeval.cpp), for the
 // small coefficient set of tire_test_support.hpp: FNOMIN = Fz0 = 4000 N, R0 = 0.3 m.
 // The intermediate numbers are written out so each step can be checked with a
 // pocket calculator. Slip angles below are ISO-W (the file's); TireInput takes the
@@ -12,6 +14,10 @@
 
 namespace hil::model::test {
 namespace {
+
+Pac2002Tire book_tire(const Pac2002Parameters& p) {
+  return Pac2002Tire(p, "pac2002", Pac2002Equations::kBook);
+}
 
 TireInput input(double Fz, double kappa, double alpha_iso, double gamma) {
   TireInput in;
@@ -32,7 +38,7 @@ TireInput input(double Fz, double kappa, double alpha_iso, double gamma) {
 //   Fx0 = Dx sin(Cx atan(X - Ex (X - atan X))) = 4875 sin(1.5 atan(0.6710310))
 //       = 4875 sin(0.8865269) = 3777.5452 N
 TEST(Pac2002Hand, PureLongitudinalForceAtLoadAboveNominal) {
-  const Pac2002Tire tire(minimal_parameters());
+  const Pac2002Tire tire = book_tire(minimal_parameters());
   const Pac2002Details d = tire.evaluate_details(input(5000.0, 0.05, 0.0, 0.0));
   EXPECT_NEAR(d.Fx0_N, 3777.545215, 1e-5);
   EXPECT_NEAR(d.Kx_N, 105127.109638, 1e-5);
@@ -51,7 +57,7 @@ TEST(Pac2002Hand, PureLongitudinalForceAtLoadAboveNominal) {
 //   Mx = R0 Fz QSX3 Fy / Fz0 = 0.3 * 3000 * 0.1 * 1690.7829 / 4000 = 38.0426 Nm
 //   My = -R0 Fz QSY1 = -0.3 * 3000 * 0.01 = -9 Nm (rolling forwards)
 TEST(Pac2002Hand, PureLateralForceWithCamberAndShifts) {
-  const Pac2002Tire tire(minimal_parameters());
+  const Pac2002Tire tire = book_tire(minimal_parameters());
   const Pac2002Details d = tire.evaluate_details(input(3000.0, 0.0, -0.05, 0.02));
   EXPECT_NEAR(d.Ky_N_per_rad, -39057.534247, 1e-5);
   EXPECT_NEAR(d.Fy0_N, 1690.782935, 1e-5);
@@ -74,7 +80,7 @@ TEST(Pac2002Hand, PureLateralForceWithCamberAndShifts) {
 //     Mzr = Dr cos(atan(Br alpha_r)) cos a = 5.5625396 Nm
 //   Mz0 = -t Fy0 + Mzr = -0.0186483 * 2919.0959 + 5.5625396 = -48.8735610 Nm
 TEST(Pac2002Hand, PureAligningMomentAtNominalLoad) {
-  const Pac2002Tire tire(minimal_parameters());
+  const Pac2002Tire tire = book_tire(minimal_parameters());
   const Pac2002Details d = tire.evaluate_details(input(4000.0, 0.0, -0.08, 0.0));
   EXPECT_NEAR(d.Fy0_N, 2919.095943, 1e-5);
   EXPECT_NEAR(d.Mz0_Nm, -48.873561, 1e-5);
@@ -85,7 +91,7 @@ TEST(Pac2002Hand, PureAligningMomentAtNominalLoad) {
 // Combined slip, with RBX1 = 10 and RCX1 = 1 (others 0): Gx_alpha = cos(atan(10 tan a)).
 //   alpha_iso = 0.1: tan a = 0.1003347, atan(1.003347) = 0.7870687, cos = 0.7059245
 TEST(Pac2002Hand, CombinedLongitudinalWeighting) {
-  const Pac2002Tire tire(minimal_parameters("RBX1 = 10\nRCX1 = 1\n"));
+  const Pac2002Tire tire = book_tire(minimal_parameters("RBX1 = 10\nRCX1 = 1\n"));
   const Pac2002Details d = tire.evaluate_details(input(5000.0, 0.05, 0.1, 0.0));
   EXPECT_NEAR(d.Gx_alpha, 0.7059245, 1e-7);
   EXPECT_NEAR(d.forces.Fx_N, 0.7059245 * 3777.545215, 1e-3);
@@ -97,7 +103,7 @@ TEST(Pac2002Hand, CombinedLongitudinalWeighting) {
 //   kappa = 0.1: Gy_kappa = cos(atan 0.8) = 0.7808688;
 //   SVyk = 0.9 * 4000 * 0.05 * sin(atan 1) = 180 * 0.7071068 = 127.27922 N
 TEST(Pac2002Hand, CombinedLateralWeightingAndKappaInducedForce) {
-  const Pac2002Tire tire(
+  const Pac2002Tire tire = book_tire(
       minimal_parameters("RBY1 = 8\nRCY1 = 1\nRVY1 = 0.05\nRVY5 = 1\nRVY6 = 10\n"));
   const Pac2002Details d = tire.evaluate_details(input(4000.0, 0.1, -0.08, 0.0));
   EXPECT_NEAR(d.Gy_kappa, 0.7808688, 1e-7);

@@ -143,8 +143,13 @@ TEST(Pac2002Limits, InputsAreClampedToTheFileRanges) {
     return a.Fx_N == b.Fx_N && a.Fy_N == b.Fy_N && a.Mz_Nm == b.Mz_Nm && a.Mx_Nm == b.Mx_Nm &&
            a.My_Nm == b.My_Nm;
   };
-  EXPECT_TRUE(
-      same(tire.evaluate(at(p.FZMAX * 1.5, 0.1, 0.1)), tire.evaluate(at(p.FZMAX, 0.1, 0.1))));
+  // Above FZMAX everything saturates except My, whose load MF-Tyre does not limit
+  // (My is proportional to Fz at a fixed Fx).
+  TireForces above = tire.evaluate(at(p.FZMAX * 1.5, 0.1, 0.1));
+  const TireForces at_limit = tire.evaluate(at(p.FZMAX, 0.1, 0.1));
+  EXPECT_NEAR(above.My_Nm, 1.5 * at_limit.My_Nm, 1e-9 * std::abs(at_limit.My_Nm));
+  above.My_Nm = at_limit.My_Nm;
+  EXPECT_TRUE(same(above, at_limit));
   EXPECT_TRUE(same(tire.evaluate(at(5000.0, 3.0, 0.0)), tire.evaluate(at(5000.0, p.KPUMAX, 0.0))));
   EXPECT_TRUE(same(tire.evaluate(at(5000.0, -3.0, 0.0)), tire.evaluate(at(5000.0, p.KPUMIN, 0.0))));
   // ALPMIN/ALPMAX are ISO-W slip angles: TireInput's alpha is -alpha_iso.

@@ -1,6 +1,6 @@
 // The original vehicle's tire (config/tires/ctu_rimac_275_35R20.tir) against a plain
 // evaluation of the PAC2002 pure-slip equations written here from the MSC "Using the
-// PAC2002 tire model" listing, in ISO-W axes: every coefficient in play, at loads off
+// PAC2002 tire model" listing (the book variant, Pac2002Equations::kBook), in ISO-W axes: every coefficient in play, at loads off
 // nominal and with camber. The coefficients are read from the file; the reader's
 // values are checked against the file's text in test_tir_file.cpp.
 #include <gtest/gtest.h>
@@ -99,7 +99,7 @@ std::ostream& operator<<(std::ostream& os, const Point& p) {
 class Pac2002Reference : public ::testing::TestWithParam<Point> {
  protected:
   Pac2002Parameters q = read_tir_file(rimac_tir()).parameters;
-  Pac2002Tire tire{q};
+  Pac2002Tire tire{q, "pac2002", Pac2002Equations::kBook};
 };
 
 TEST_P(Pac2002Reference, PureSlipMatchesThePublishedEquations) {

@@ -58,10 +58,17 @@ struct Pac2002Quotients {
   double per_LONGVL;
 };
 
+// Which published form of the MF 5.2 equations to evaluate (docs/model-pac2002.md).
+enum class Pac2002Equations {
+  kMfeval,  // as MF-Tyre and MFeval evaluate FITTYP 6 without alpha* and turn slip
+  kBook,    // as written in Pacejka's book, 2nd ed., ch. 4.3
+};
+
 class Pac2002Tire final : public TireModel {
  public:
   // Throws ConfigError naming the key if find_parameter_error() finds one.
-  explicit Pac2002Tire(const Pac2002Parameters& parameters, std::string name = "pac2002");
+  explicit Pac2002Tire(const Pac2002Parameters& parameters, std::string name = "pac2002",
+                       Pac2002Equations equations = Pac2002Equations::kMfeval);
 
   TireForces evaluate(const TireInput& in) const override;
   Pac2002Details evaluate_details(const TireInput& in) const;
@@ -77,6 +84,7 @@ class Pac2002Tire final : public TireModel {
   Pac2002Parameters p_;
   Pac2002Quotients q_;
   std::string name_;
+  Pac2002Equations equations_;
 };
 
 }  // namespace hil::model
