@@ -380,6 +380,18 @@ void Parser::assign(const std::string& key, const Value& value, int line) {
   if (key == "PROPERTY_FILE_FORMAT" || key == "TYRESIDE" || key == "FILE_TYPE" ||
       key == "FILE_FORMAT" || key == "FUNCTION_NAME" || key == "CONTACT_MODEL") {
     if (!value.is_string) fail(line, key, "expected a quoted string");
+    if (key == "TYRESIDE") {
+      const std::string side = upper(value.text);
+      if (side == "LEFT") {
+        result_.parameters.TYRESIDE = TireSide::kLeft;
+      } else if (side == "RIGHT") {
+        result_.parameters.TYRESIDE = TireSide::kRight;
+      } else if (side == "SYMMETRIC") {
+        result_.parameters.TYRESIDE = TireSide::kSymmetric;
+      } else {
+        fail(line, key, "expected 'LEFT', 'RIGHT' or 'SYMMETRIC', found '" + value.text + "'");
+      }
+    }
     if (key == "PROPERTY_FILE_FORMAT") {
       property_file_format_ = upper(value.text);
       if (!contains(kMagicFormula52Formats, property_file_format_)) {

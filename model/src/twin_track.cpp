@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hil/model/mirrored_tire.hpp"
 #include "twin_track_dynamics.hpp"
 
 namespace hil::model {
@@ -64,14 +65,16 @@ struct TwinTrackModel::Impl {
   Impl(const TwinTrackParams& p, std::shared_ptr<const TireModel> front,
        std::shared_ptr<const TireModel> rear)
       : params(p),
-        front_tire(std::move(front)),
-        rear_tire(std::move(rear)),
-        dynamics(params, {front_tire.get(), front_tire.get(), rear_tire.get(), rear_tire.get()}),
+        // Each tire as its file describes it on its own side, mirrored on the other
+        // (MF-Tyre's TYRESIDE), so that the car is symmetric.
+        tires{mount_on_side(front, TireSide::kLeft), mount_on_side(front, TireSide::kRight),
+              mount_on_side(rear, TireSide::kLeft), mount_on_side(rear, TireSide::kRight)},
+        dynamics(params, {tires[kFrontLeft].get(), tires[kFrontRight].get(),
+                          tires[kRearLeft].get(), tires[kRearRight].get()}),
         powertrain(params.powertrain) {}
 
   TwinTrackParams params;
-  std::shared_ptr<const TireModel> front_tire;
-  std::shared_ptr<const TireModel> rear_tire;
+  std::array<std::shared_ptr<const TireModel>, kWheelCount> tires;
   detail::TwinTrackDynamics dynamics;
   Powertrain powertrain;
   PerWheel steer_applied_rad{};
@@ -317,7 +320,7 @@ std::uint64_t TwinTrackModel::rejected_steps() const { return impl_->rejected; }
 const TwinTrackParams& TwinTrackModel::params() const { return impl_->params; }
 
 const TireModel& TwinTrackModel::tire(std::size_t wheel) const {
-  return wheel < 2 ? *impl_->front_tire : *impl_->rear_tire;
+  return *impl_->tires.at(wheel);
 }
 
 const TwinTrackState& TwinTrackModel::state() const { return impl_->state; }

@@ -14,16 +14,16 @@ double low_speed_weight(double speed_mps, double fade_speed_mps) {
   return 0.5 * (1.0 + std::cos(std::numbers::pi * speed_mps / fade_speed_mps));
 }
 
-// Largest pure-slip force over slips up to 1 (or slip angles up to 45 deg) divided by
-// the zero-slip stiffness: the slip at which the tire's linear spring would carry the
-// peak force.
+// Largest pure-slip force over slips up to +-1 (or slip angles up to +-45 deg) divided
+// by the zero-slip stiffness: the slip at which the tire's linear spring would carry the
+// peak force. Both signs, so that a tire and its mirror image give the same.
 double peak_slip(const TireModel& tire, double Fz, bool longitudinal) {
   TireInput in;
   in.Fz_N = Fz;
   in.Vx_mps = 10.0;
   in.transient_slip = true;  // as in derivative()
   double peak = 0.0;
-  for (int k = 1; k <= 1000; ++k) {
+  for (int k = -1000; k <= 1000; ++k) {
     const double slip = 1e-3 * k;
     if (longitudinal) {
       in.kappa = slip;

@@ -16,5 +16,6 @@ target_compile_definitions(bench_model PRIVATE HIL_TEST_SOURCE_DIR="${PROJECT_SO
 
 # Twin-track on the PAC2002 file of config/tires: standstill after a sideways slide.
 hil_gtest(NAME test_twin_track_pac2002
-  SOURCES test_twin_track_pac2002_standstill.cpp test_support.cpp LIBS hil_model)
+  SOURCES test_twin_track_pac2002_standstill.cpp test_twin_track_symmetry.cpp test_support.cpp
+  LIBS hil_model)
 target_compile_definitions(test_twin_track_pac2002 PRIVATE HIL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -101,6 +101,30 @@ TEST(HilTireCli, VehiclePac2002TireIsTheSameAsItsTirFile) {
   EXPECT_EQ(fields(vehicle_rows.back())[0], 4100.0);  // FNOMIN is the default load
 }
 
+// The rimac file is a LEFT tire: on the right it is its mirror image, on the left itself.
+TEST(HilTireCli, SideMirrorsATireOfTheOtherSide) {
+  const std::string tir = "-q --tir " + rimac_tir().string() + " --kappa 0.05";
+  const ToolRun right = run(tir + " --side right --alpha-deg 3 --gamma-deg 1");
+  const ToolRun left = run(tir + " --side left --alpha-deg -3 --gamma-deg -1");
+  const ToolRun own = run(tir + " --alpha-deg -3 --gamma-deg -1");
+  ASSERT_EQ(right.status, 0) << right.out;
+  ASSERT_EQ(left.status, 0) << left.out;
+  EXPECT_EQ(lines(left.out).back(), lines(own.out).back());
+  // Fz,kappa,alpha_deg,gamma_deg,Vx,Fx,Fy,Mz,Mx,My
+  const std::vector<double> r = fields(lines(right.out).back());
+  const std::vector<double> l = fields(lines(left.out).back());
+  ASSERT_EQ(r.size(), 10u);
+  ASSERT_EQ(l.size(), 10u);
+  EXPECT_EQ(r[5], l[5]);
+  EXPECT_EQ(r[6], -l[6]);
+  EXPECT_EQ(r[7], -l[7]);
+  EXPECT_EQ(r[8], -l[8]);
+  EXPECT_EQ(r[9], l[9]);
+  EXPECT_NE(r[6], -fields(lines(run(tir + " --alpha-deg -3 --gamma-deg -1 --side right").out)
+                              .back())[6]);
+  EXPECT_EQ(run(tir + " --side middle").status, 2);
+}
+
 TEST(HilTireCli, BadFileNamesFileLineAndKey) {
   std::string text = minimal_tir_text();
   text.replace(text.find("PCX1 = 1.5"), 10, "PCX1 = 1,5");

@@ -200,5 +200,20 @@ TEST(TirFile, ReadingFromDiskEqualsParsingTheText) {
   EXPECT_EQ(disk.warnings, text.warnings);
 }
 
+TEST(TirFile, TyreSideNamesTheSideTheTireWasMeasuredOn) {
+  EXPECT_EQ(read_tir_file(rimac_tir()).parameters.TYRESIDE, TireSide::kLeft);
+  EXPECT_EQ(minimal_parameters().TYRESIDE, TireSide::kLeft);  // absent: MF-Tyre's LEFT
+  const auto side_of = [](const std::string& value) {
+    std::string text = minimal_tir_text();
+    text.replace(text.find("[MODEL]\n"), 8, "[MODEL]\nTYRESIDE = " + value + "\n");
+    return parse_tir_text(text, "side.tir").parameters.TYRESIDE;
+  };
+  EXPECT_EQ(side_of("'RIGHT'"), TireSide::kRight);
+  EXPECT_EQ(side_of("'right'"), TireSide::kRight);
+  EXPECT_EQ(side_of("'SYMMETRIC'"), TireSide::kSymmetric);
+  EXPECT_THROW(side_of("'MIDDLE'"), ConfigError);
+  EXPECT_THROW(side_of("1"), ConfigError);
+}
+
 }  // namespace
 }  // namespace hil::model::test

@@ -13,6 +13,7 @@
 
 #include "characteristic_curves.hpp"
 #include "hil/model/config_error.hpp"
+#include "hil/model/mirrored_tire.hpp"
 #include "plot_runner.hpp"
 #include "tire_source.hpp"
 #include "tire_table.hpp"
@@ -32,7 +33,7 @@ constexpr const char* kDescription =
 SYNOPSIS
   hil-tire (--tir FILE.tir | --vehicle FILE.yaml [--tire-key KEY])
            [--fz LIST] [--kappa LIST] [--alpha-deg LIST] [--gamma-deg LIST] [--vx LIST]
-           [--road-friction MU] [-o OUT.csv] [--plot OUT.png] [-q]
+           [--road-friction MU] [--side left|right] [-o OUT.csv] [--plot OUT.png] [-q]
 
 DESCRIPTION
   Loads a PAC2002 / MF-Tyre 5.2 tire property file (.tir), or the tire of a hil-sim
@@ -61,6 +62,12 @@ CONVENTIONS
   the tool converts at one place.) gamma_deg > 0 leans the top of the wheel to the
   right (rotation about +x). My < 0 resists forward rolling.
 
+MOUNTING SIDE
+  A .tir file describes a tire on the side named by its TYRESIDE (LEFT when absent).
+  --side left|right evaluates the tire as mounted on that side of the car, as the
+  simulator does: on the other side its characteristics are mirrored (alpha and gamma
+  change sign on the way in, Fy, Mz and Mx on the way out).
+
 LISTS
   Every LIST is a number, a sweep START:STOP:COUNT (COUNT points, both ends
   included), or a comma-separated mix: --kappa -0.3:0.3:61 --fz 2000,4000,6000.)";
@@ -75,6 +82,8 @@ constexpr const char* kFooter = R"(EXAMPLES
     hil-tire --vehicle config/vehicles/ctu_twintrack.yaml --fz 4000 --kappa 0.1
   Characteristic curves:
     hil-tire --tir tire.tir --plot tire.png
+  The same tire mounted on the right (mirrored if it is a LEFT tire):
+    hil-tire --tir tire.tir --side right --plot tire_right.png
 
 EXIT STATUS
   0 success; 1 the tire or vehicle file cannot be used (the message names file, line
@@ -96,6 +105,7 @@ struct Options {
   std::string gamma_deg = "0";
   std::string vx = "20";
   double road_friction = 1.0;
+  std::string side;
   std::string output;
   std::string plot;
   bool quiet = false;
@@ -188,6 +198,10 @@ int plot(const Options& o, const hil::tools::LoadedTire& tire) {
 int run(const Options& o) {
   hil::tools::LoadedTire tire = o.tir.empty() ? hil::tools::load_vehicle_tire(o.vehicle, o.tire_key)
                                               : hil::tools::load_tir_tire(o.tir);
+  if (!o.side.empty()) {
+    const auto side = o.side == "left" ? hil::model::TireSide::kLeft : hil::model::TireSide::kRight;
+    tire.model = hil::model::mount_on_side(std::move(tire.model), side);
+  }
   if (!o.quiet) {
     for (const std::string& note : tire.notes) std::cerr << "hil-tire: note: " << note << '\n';
   }
@@ -241,6 +255,9 @@ int main(int argc, char** argv) {
                  "road friction scale, 1 = the tire's own mu (default 1)")
       ->check(CLI::Range(0.0, 10.0))
       ->type_name("MU");
+  app.add_option("--side", o.side, "evaluate as mounted on this side of the car (default: the file's)")
+      ->check(CLI::IsMember({"left", "right"}))
+      ->type_name("SIDE");
   app.add_option("-o,--output", o.output, "write the CSV to this file instead of stdout")
       ->type_name("FILE");
   app.add_option("--plot", o.plot, "draw the characteristic curves into this PNG instead")

@@ -11,7 +11,7 @@
 namespace hil::tools {
 
 struct LoadedTire {
-  std::unique_ptr<model::TireModel> model;
+  std::shared_ptr<const model::TireModel> model;
   std::optional<double> nominal_load_N;  // FNOMIN of a PAC2002 tire
   std::vector<std::string> notes;        // the .tir reader's warnings
 };

@@ -77,6 +77,7 @@ class Pac2002Tire final : public TireModel {
   double longitudinal_stiffness_N(double Fz_N) const override;
   double cornering_stiffness_N_per_rad(double Fz_N) const override;
   std::string_view name() const override { return name_; }
+  TireSide mounted_side() const override { return p_.TYRESIDE; }
 
   const Pac2002Parameters& parameters() const { return p_; }
 

@@ -8,10 +8,13 @@
 // own bound |alpha| <= 1.56 rad still holds). See docs/model-pac2002.md.
 #include <limits>
 
+#include "hil/model/tire_model.hpp"
+
 namespace hil::model {
 
 struct Pac2002Parameters {
   // [MODEL]
+  TireSide TYRESIDE = TireSide::kLeft;  // MF-Tyre's default when the key is absent
   double VXLOW = 1.0;    // speed below which Fy, Mz, My fade out [m/s]
   double LONGVL = 16.7;  // measurement speed, reference for QSY3/QSY4 [m/s]
   // [DIMENSION]

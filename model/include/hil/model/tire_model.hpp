@@ -30,6 +30,9 @@ struct TireForces {
   double Mz_Nm = 0.0;   // self-aligning moment
 };
 
+// The side of the car a tire's characteristics were measured on (MF-Tyre's TYRESIDE).
+enum class TireSide { kLeft, kRight, kSymmetric };
+
 class TireModel {
  public:
   virtual ~TireModel() = default;
@@ -41,6 +44,9 @@ class TireModel {
   virtual double longitudinal_stiffness_N(double Fz_N) const = 0;
   virtual double cornering_stiffness_N_per_rad(double Fz_N) const = 0;
   virtual std::string_view name() const = 0;
+  // Which side the characteristics belong to; on the other side the vehicle model
+  // mounts the mirror image (mount_on_side(), mirrored_tire.hpp).
+  virtual TireSide mounted_side() const { return TireSide::kSymmetric; }
 };
 
 }  // namespace hil::model

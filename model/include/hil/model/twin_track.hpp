@@ -26,6 +26,7 @@ struct TwinTrackState {
 class TwinTrackModel final : public VehicleModel {
  public:
   // front_tire serves wheels fl, fr; rear_tire serves rl, rr (may be the same object).
+  // A tire measured on one side (TireModel::mounted_side()) is mirrored on the other.
   TwinTrackModel(const TwinTrackParams& params, std::shared_ptr<const TireModel> front_tire,
                  std::shared_ptr<const TireModel> rear_tire);
   ~TwinTrackModel() override;
@@ -41,6 +42,7 @@ class TwinTrackModel final : public VehicleModel {
   std::string_view name() const override { return "twin_track"; }
 
   const TwinTrackParams& params() const;
+  // The tire as mounted on that wheel (mirrored where its side is not the wheel's).
   const TireModel& tire(std::size_t wheel) const;
   const TwinTrackState& state() const;
   // Replaces the state (tests, snapshot restore); actuators keep their state.
