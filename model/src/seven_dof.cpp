@@ -1,5 +1,6 @@
 #include "hil/model/seven_dof.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -197,11 +198,8 @@ SevenDofModel::TireForces SevenDofModel::tire_forces(const StateVector& x, const
   PerWheel vy_over_vx{};
   PerWheel peak_x{};  // D of eqs. 14, 15 at the wheel's load
   PerWheel peak_y{};
+  wheel_loads(load_accel, f.Fz_N);
   for (std::size_t i = 0; i < wheel_count_; ++i) {
-    // Eqs. 11 to 13: quasi-static load from the previous sub-step's mean acceleration.
-    f.Fz_N[i] =
-        std::max(0.0, static_load_N_[i] + p.mass_kg * (longitudinal_transfer_[i] * load_accel.x() +
-                                                       lateral_transfer_[i] * load_accel.y()));
     // Wheel-centre velocity, body axes, then wheel axes.
     const double vx_c = Vx - r * wheel_y_m_[i];
     const double vy_c = Vy + r * wheel_x_m_[i];
@@ -251,6 +249,55 @@ SevenDofModel::TireForces SevenDofModel::tire_forces(const StateVector& x, const
   f.cg_acceleration_mps2 = Eigen::Vector2d(Fx_body, Fy_body) / p.mass_kg;
   f.yaw_acceleration_radps2 = Mz / p.yaw_inertia_kgm2;
   return f;
+}
+
+// Eqs. 11 to 13: quasi-static loads from the previous sub-step's mean acceleration. They
+// add up to m g and carry the pitch and roll moments of the load transfer. A negative load
+// means the wheel lifts: it carries nothing, and the other three carry the same total
+// force and both moments (three wheels are statically determinate). If that is not
+// possible either (a second wheel would lift: the car tips, which the model does not
+// follow), the remaining wheels share the total in proportion to their loads.
+void SevenDofModel::wheel_loads(const Eigen::Vector2d& load_accel,
+                                std::array<double, kWheelCount>& Fz) const {
+  const double m = params_.mass_kg;
+  double total = 0.0, pitch = 0.0, roll = 0.0;
+  std::size_t lifted = 0, lifted_wheel = 0;
+  for (std::size_t i = 0; i < wheel_count_; ++i) {
+    Fz[i] = static_load_N_[i] +
+            m * (longitudinal_transfer_[i] * load_accel.x() + lateral_transfer_[i] * load_accel.y());
+    total += Fz[i];
+    pitch += Fz[i] * wheel_x_m_[i];
+    roll += Fz[i] * wheel_y_m_[i];
+    if (Fz[i] < 0.0) {
+      ++lifted;
+      lifted_wheel = i;
+    }
+  }
+  if (lifted == 0) return;
+  if (lifted == 1 && wheel_count_ == 4) {
+    // [1 1 1; x_a x_b x_c; y_a y_b y_c] F = [total; pitch; roll] for the other three.
+    std::array<std::size_t, 3> w{};
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (i != lifted_wheel) w[n++] = i;
+    }
+    Eigen::Matrix3d statics;
+    for (std::size_t k = 0; k < 3; ++k) {
+      statics.col(static_cast<Eigen::Index>(k)) << 1.0, wheel_x_m_[w[k]], wheel_y_m_[w[k]];
+    }
+    const Eigen::Vector3d three = statics.partialPivLu().solve(Eigen::Vector3d(total, pitch, roll));
+    if ((three.array() >= 0.0).all()) {
+      Fz[lifted_wheel] = 0.0;
+      for (std::size_t k = 0; k < 3; ++k) Fz[w[k]] = three[static_cast<Eigen::Index>(k)];
+      return;
+    }
+  }
+  double carrying = 0.0;
+  for (std::size_t i = 0; i < wheel_count_; ++i) {
+    Fz[i] = std::max(Fz[i], 0.0);
+    carrying += Fz[i];
+  }
+  for (std::size_t i = 0; i < wheel_count_; ++i) Fz[i] *= total / carrying;
 }
 
 double SevenDofModel::wheel_resisting_torque_Nm(std::size_t i, const WheelCommand& cmd,
@@ -444,6 +491,7 @@ void SevenDofModel::update_outputs(const WheelCommand& cmd) {
     w.slip_ratio = f.kappa[i];
     w.slip_angle_rad = f.alpha_rad[i];
     w.Fz_N = f.Fz_N[i];
+    w.lifted = f.Fz_N[i] <= 0.0;
     w.Fx_N = f.Fx_N[i];
     w.Fy_N = f.Fy_N[i];
     w.Mz_Nm = 0.0;  // the text's tire has no aligning moment

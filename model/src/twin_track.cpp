@@ -138,9 +138,6 @@ void TwinTrackModel::Impl::substep(const VehicleInputs& in, double h, double wei
       }
     }
   }
-  PerWheel omega{};
-  for (std::size_t i = 0; i < kWheelCount; ++i) omega[i] = x[detail::kWheelOmega + int(i)];
-  step_inputs.drive_torque_Nm = powertrain.update(in.drive_torque_Nm, omega, h);
   step_inputs.brake_torque_Nm = in.brake_torque_Nm;
   step_inputs.road_friction = road_friction;
 
@@ -196,6 +193,7 @@ void TwinTrackModel::Impl::update_outputs(bool at_state) {
   const PerWheel& drive = powertrain.applied_Nm();
   for (std::size_t i = 0; i < kWheelCount; ++i) {
     o.wheel[i] = step_average.wheel[i];
+    o.wheel[i].lifted = o.wheel[i].Fz_N <= 0.0;
     o.wheel[i].omega_radps = state.wheel_omega_radps[static_cast<Eigen::Index>(i)];
     o.wheel[i].speed_mps = o.wheel[i].omega_radps * params.wheel_radius_m;
     o.wheel[i].drive_torque_Nm = drive[i];
@@ -272,6 +270,11 @@ StepStatus TwinTrackModel::step(const VehicleInputs& inputs, double dt_s) {
   const double substeps = std::ceil(dt_s / m.params.max_substep_s * (1.0 - 1e-12));
   const double h = dt_s / substeps;
   m.step_average = Evaluation{};
+  // The powertrain's limits act once per loop period, as an inverter taking one torque
+  // command per frame: the torque ramp must not depend on the integrator's sub-steps.
+  PerWheel omega{};
+  for (std::size_t i = 0; i < kWheelCount; ++i) omega[i] = m.x[detail::kWheelOmega + int(i)];
+  m.step_inputs.drive_torque_Nm = m.powertrain.update(inputs.drive_torque_Nm, omega, dt_s);
   for (int k = 0; k < static_cast<int>(substeps); ++k) m.substep(inputs, h, 1.0 / substeps);
   if (!m.x.allFinite() || std::cos(m.x[detail::kEuler + 1]) < 1e-2) {
     m.x = saved_x;

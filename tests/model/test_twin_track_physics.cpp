@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "test_support.hpp"
@@ -351,4 +352,42 @@ TEST(TwinTrackPhysics, StableAt70mpsAtBothSteps) {
 }
 
 }  // namespace
+// The torque-rate limiter acts once per loop period: the commanded torque ramps at
+// 60 000 N m/s, i.e. 60 N m per 1 ms frame, whatever the integrator's sub-step, and the
+// launch is the same with 1 ms and 0.1 ms sub-steps.
+struct Launch {
+  std::vector<double> torque_Nm;  // rear-left applied torque per frame
+  double speed_mps = 0.0;         // after 3 s
+};
+
+Launch full_torque_launch(double max_substep_s) {
+  TwinTrackParams p = test::original_params();
+  p.max_substep_s = max_substep_s;
+  auto model = test::make_model(p, test::original_tire(), test::original_tire());
+  VehicleInputs in;
+  in.drive_torque_Nm = {1200.0, 1200.0, 2000.0, 2000.0};
+  Launch launch;
+  for (int k = 0; k < 3000; ++k) {
+    if (model->step(in, 1e-3) != StepStatus::kOk) return {};
+    launch.torque_Nm.push_back(model->outputs().wheel[kRearLeft].drive_torque_Nm);
+  }
+  launch.speed_mps = model->outputs().speed_over_ground_mps;
+  return launch;
+}
+
+TEST(TwinTrackPhysics, TorqueRateLimitActsOncePerLoopPeriod) {
+  const Launch coarse = full_torque_launch(1e-3);
+  const Launch fine = full_torque_launch(1e-4);
+  ASSERT_EQ(coarse.torque_Nm.size(), 3000u);
+  ASSERT_EQ(fine.torque_Nm.size(), 3000u);
+  for (int k = 0; k < 40; ++k) {  // 2000 N m reached after 34 frames; no power limit yet
+    const double ramp = std::min(60.0 * (k + 1), 2000.0);
+    EXPECT_NEAR(coarse.torque_Nm[static_cast<std::size_t>(k)], ramp, 1e-9) << k;
+    EXPECT_NEAR(fine.torque_Nm[static_cast<std::size_t>(k)], ramp, 1e-9) << k;
+  }
+  std::printf("launch speed after 3 s: %.6f m/s (1 ms sub-steps), %.6f m/s (0.1 ms)\n",
+              coarse.speed_mps, fine.speed_mps);
+  EXPECT_NEAR(coarse.speed_mps, fine.speed_mps, 1e-3 * fine.speed_mps);
+}
+
 }  // namespace hil::model

@@ -83,7 +83,9 @@ TEST(TwinTrackRobustness, StateThatWouldOverflowIsRejectedAndKept) {
 
 TEST(TwinTrackRobustness, LongStepEqualsItsSubSteps) {
   // After a deadline miss the loop calls step(3 * period): the model sub-steps to its
-  // 1 ms bound, which is what three 1 ms steps do.
+  // 1 ms bound, which is what three 1 ms steps do. The torque-rate limiter acts once per
+  // call (per loop period), so the comparison starts once the 500 N m are reached
+  // (8.3 ms at 60 000 N m/s) and the power limit (150 kW) is far.
   auto once = test::make_original_model();
   auto thrice = test::make_original_model();
   once->reset({15.0, 0.0});
@@ -91,6 +93,10 @@ TEST(TwinTrackRobustness, LongStepEqualsItsSubSteps) {
   VehicleInputs in;
   in.steer_angle_rad = {0.03, 0.03, 0, 0};
   in.drive_torque_Nm = {500, 500, 500, 500};
+  for (int k = 0; k < 10; ++k) {
+    ASSERT_EQ(once->step(in, 1e-3), StepStatus::kOk);
+    ASSERT_EQ(thrice->step(in, 1e-3), StepStatus::kOk);
+  }
   for (int k = 0; k < 200; ++k) {
     ASSERT_EQ(once->step(in, 3e-3), StepStatus::kOk);
     for (int j = 0; j < 3; ++j) ASSERT_EQ(thrice->step(in, 1e-3), StepStatus::kOk);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 
 #include "seven_dof_test_vehicle.hpp"
@@ -263,4 +264,53 @@ TEST(SevenDofPhysics, ImuAtOffsetPointAddsRigidBodyTerms) {
 }
 
 }  // namespace
+// Beyond the lift-off acceleration a wheel carries nothing and is reported lifted; the
+// loads still add up to m g, and while only one wheel is off the ground the other three
+// carry the pitch and roll moments of the load transfer, -m h a_x and -m h a_y (three
+// wheels are statically determinate). A steer ramp at 30 m/s into a spin; 70 % of the
+// lateral transfer on the front axle, so the inner front wheel lifts first, at
+// a_y = (m g / 4) / (0.7 m h / track) = 1.21 g. Beyond the tipping limit the model does
+// not roll the car over; only the total is kept there.
+TEST(SevenDofPhysics, LiftedWheelCarriesNothingAndTheOthersCarryTheWeight) {
+  SevenDofParams p = test::plain_vehicle();
+  p.lateral_transfer_front_share = 0.7;
+  SevenDofModel model(p);
+  model.reset({30.0, 0.0});
+  const double m = p.mass_kg, g = p.gravity_mps2, h = p.cg_height_m;
+  const std::array<double, 4> x{p.cg_to_front_axle_m, p.cg_to_front_axle_m, -p.cg_to_rear_axle_m,
+                                -p.cg_to_rear_axle_m};
+  const std::array<double, 4> y{0.5 * p.track_m, -0.5 * p.track_m, 0.5 * p.track_m,
+                                -0.5 * p.track_m};
+  int one_lifted = 0;
+  for (int k = 0; k < 4000; ++k) {
+    ASSERT_EQ(model.step(test::steer_front(0.2 * (k + 1) / 4000.0), 1e-3), StepStatus::kOk);
+    const VehicleOutputs& o = model.outputs();
+    const Eigen::Vector2d a = model.load_transfer_acceleration();
+    double total = 0.0, pitch = 0.0, roll = 0.0;
+    int lifted = 0;
+    for (std::size_t i = 0; i < 4; ++i) {
+      const WheelOutputs& w = o.wheel[i];
+      ASSERT_GE(w.Fz_N, 0.0);
+      EXPECT_EQ(w.lifted, w.Fz_N == 0.0);
+      lifted += w.lifted ? 1 : 0;
+      total += w.Fz_N;
+      pitch += w.Fz_N * x[i];
+      roll += w.Fz_N * y[i];
+    }
+    EXPECT_NEAR(total, m * g, 1e-9 * m * g) << "step " << k;
+    // Below the rigid car's tipping limit g track / (2 h) = 1.70 g (the inner rear wheel
+    // would lift too), with a margin for the longitudinal transfer.
+    const double tipping = g * p.track_m / (2.0 * h);
+    if (lifted == 0 || (lifted == 1 && std::abs(a.y()) < 0.98 * tipping)) {
+      EXPECT_NEAR(pitch, -m * h * a.x(), 1e-6 * m * g) << "step " << k;
+      EXPECT_NEAR(roll, -m * h * a.y(), 1e-6 * m * g) << "step " << k;
+      if (lifted == 1) {
+        ++one_lifted;
+        EXPECT_GT(std::abs(a.y()), 1.2 * g);
+      }
+    }
+  }
+  EXPECT_GT(one_lifted, 10);  // the ramp goes through the one-wheel-lifted range
+}
+
 }  // namespace hil::model

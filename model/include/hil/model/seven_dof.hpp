@@ -90,6 +90,7 @@ class SevenDofModel final : public VehicleModel {
   // d omega / dt of one wheel (eq. 4): the wheel part of derivative().
   double spin_acceleration(std::size_t wheel, const WheelCommand& cmd, const TireForces& forces,
                            const FrictionDirection& friction) const;
+  void wheel_loads(const Eigen::Vector2d& load_accel, std::array<double, kWheelCount>& Fz) const;
   double wheel_resisting_torque_Nm(std::size_t wheel, const WheelCommand& cmd,
                                    const TireForces& forces) const;
   int substeps_needed(const StateVector& x, const WheelCommand& cmd, double dt_s) const;

@@ -27,6 +27,7 @@ struct WheelOutputs {
   double slip_ratio = 0.0;         // kappa, ISO-W
   double slip_angle_rad = 0.0;     // alpha, ISO-W
   double Fz_N = 0.0;               // tire load
+  bool lifted = false;             // no load: the wheel is off the ground
   double Fx_N = 0.0;               // tire forces in wheel axes
   double Fy_N = 0.0;
   double Mz_Nm = 0.0;
