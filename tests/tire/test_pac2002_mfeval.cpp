@@ -93,8 +93,12 @@ TEST_P(MfevalTable, EveryPointWithinTolerance) {
 // The tables tell the two equation sets apart: the book's form misses MFeval on the
 // files whose coefficients make the differences count.
 TEST(MfevalTable, BookEquationsDiffer) {
-  for (const char* name : {"MagicFormula52_Scaled", "UAZBUS_Pac02Tire"}) {
-    EXPECT_GT(compare(name, Pac2002Equations::kBook, false).failures, 10) << name;
+  for (const char* name : {"ctu_rimac_275_35R20", "MagicFormula52_Parameters",
+                           "MagicFormula52_Scaled", "mf_185_80R14", "UAZBUS_Pac02Tire"}) {
+    const TableResult book = compare(name, Pac2002Equations::kBook, false);
+    std::cout << name << ", book equations: " << book.failures
+              << " of 1000 points outside the tolerance, worst " << book.worst_ratio << " times it\n";
+    EXPECT_GT(book.failures, 10) << name;
   }
 }
 
