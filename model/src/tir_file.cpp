@@ -517,8 +517,8 @@ void Parser::finish() {
     }
     p.*c.member = it->second * unit_factor(c.dimension);
   }
-  // MF-Tyre clamps curvature factors to E <= 1 at run time; say so where the file asks
-  // for more at the nominal load.
+  // MF-Tyre limits the curvature factors Ey, Et, Eyk to E <= 1 at run time but uses Ex and
+  // Exa as they are; say which where the file asks for more at the nominal load.
   const std::array<std::pair<std::string_view, double>, 5> curvatures = {{{"PEX1", p.PEX1 * p.LEX},
                                                                           {"PEY1", p.PEY1 * p.LEY},
                                                                           {"QEZ1", p.QEZ1},
@@ -528,7 +528,9 @@ void Parser::finish() {
     if (E > 1.0) {
       std::ostringstream note;
       note << file_ << ": key '" << key << "' = " << E
-           << " gives a curvature factor > 1 at FNOMIN; clamped to 1 as MF-Tyre does";
+           << " gives a curvature factor > 1 at FNOMIN; "
+           << (key == "PEX1" || key == "REX1" ? "used as it is, as MF-Tyre does"
+                                              : "clamped to 1 as MF-Tyre does");
       result_.warnings.push_back(note.str());
     }
   }

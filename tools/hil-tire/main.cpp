@@ -91,7 +91,7 @@ EXIT STATUS
 
 NOTES
   The .tir reader's notes (absent keys and the defaults taken, skipped sections,
-  curvature factors clamped to 1) go to stderr unless -q. Speeds below the file's
+  curvature factors above 1) go to stderr unless -q. Speeds below the file's
   VXLOW fade Fy, Mz and My to zero at standstill (steady-state slips; the twin-track
   model's slips come from relaxation states, so there Fy is not faded).)";
 
