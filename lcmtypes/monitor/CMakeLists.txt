@@ -7,8 +7,10 @@ add_library(hil_monitor
   src/stats_message.cpp
   src/can_frame_message.cpp
   src/command_message.cpp
+  src/command_auth.cpp
+  src/command_gate.cpp
   src/lcm_publisher.cpp)
 target_include_directories(hil_monitor PUBLIC include PRIVATE src)
 # hil_rt: Snapshot, Command and FrameRecord, the hand-off's data.
-target_link_libraries(hil_monitor PUBLIC hil_lcmtypes hil_rt)
+target_link_libraries(hil_monitor PUBLIC hil_lcmtypes hil_rt PRIVATE PkgConfig::SODIUM)
 hil_warnings(hil_monitor)

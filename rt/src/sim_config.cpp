@@ -281,11 +281,33 @@ void parse_fallback(const Reader& r, const YAML::Node& node, FallbackConfig& fal
   }
 }
 
+void parse_commands(const Reader& r, const YAML::Node& node, CommandSettings& commands) {
+  r.require_map(node, "commands");
+  r.allow_keys(node, {"enabled", "url", "key_file", "max_clock_offset_s"}, "commands");
+  if (const YAML::Node enabled = node["enabled"]) {
+    bool value = false;
+    if (!enabled.IsScalar() || !YAML::convert<bool>::decode(enabled, value)) {
+      r.fail(enabled, "key 'enabled': expected true or false");
+    }
+    commands.enabled = value;
+  }
+  if (node["url"]) commands.url = r.string(node["url"], "url");
+  if (node["key_file"]) {
+    commands.key_file = r.file().parent_path() / r.string(node["key_file"], "key_file");
+  }
+  if (node["max_clock_offset_s"]) {
+    commands.max_clock_offset_s = r.positive(node["max_clock_offset_s"], "max_clock_offset_s");
+    if (commands.max_clock_offset_s > 3600.0) {
+      r.fail(node["max_clock_offset_s"], "key 'max_clock_offset_s': expected at most 3600 s");
+    }
+  }
+}
+
 SimConfig parse_root(const Reader& r, const YAML::Node& root) {
   if (!root.IsMap()) r.fail(root, "expected a mapping at the top level");
   r.allow_keys(root,
                {"dbc", "vehicle", "initial_speed_mps", "road_friction", "loop", "can", "nodes",
-                "fallback", "inputs", "outputs"},
+                "fallback", "commands", "inputs", "outputs"},
                "the top level");
   SimConfig config;
   config.file = r.file();
@@ -320,6 +342,7 @@ SimConfig parse_root(const Reader& r, const YAML::Node& root) {
     }
   }
   if (root["fallback"]) parse_fallback(r, root["fallback"], config.fallback);
+  if (root["commands"]) parse_commands(r, root["commands"], config.commands);
   if (const YAML::Node inputs = root["inputs"]) {
     if (!inputs.IsSequence()) r.fail(inputs, "key 'inputs': expected a list");
     for (const auto& node : inputs) config.inputs.push_back(parse_input(r, node));

@@ -8,6 +8,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <stdexcept>
 #include <thread>
+#include <time.h>
 #include <vector>
 
 #include "hil/hil_can_frame_t.hpp"
@@ -21,10 +22,13 @@
 
 namespace hil::monitor {
 
-// The LCM instance and the messages and encode buffer reused for every publish.
+// The LCM instances and the messages and encode buffer reused for every publish.
+// `commands` is the instance HIL_COMMAND is taken on: `lcm` itself, or its own.
 struct LcmPublisher::Lcm {
   explicit Lcm(const std::string& url) : lcm(url) {}
   lcm::LCM lcm;
+  std::unique_ptr<lcm::LCM> own_command_lcm;
+  lcm::LCM* commands = nullptr;  // null: no LCM to take commands on
   hil::hil_state_t state{};
   hil::hil_stats_t stats{};
   hil::hil_can_frame_t frame{};
@@ -60,10 +64,41 @@ PublishStatus encode_and_publish(lcm::LCM& lcm, std::vector<std::uint8_t>& buffe
   return status == 0 ? PublishStatus::kOk : PublishStatus::kSendError;
 }
 
+std::int64_t realtime_now_ns() {
+  timespec now{};
+  clock_gettime(CLOCK_REALTIME, &now);
+  return static_cast<std::int64_t>(now.tv_sec) * 1'000'000'000 + now.tv_nsec;
+}
+
+std::uint64_t& rejection_counter(CommandRejections& by, CommandVerdict why) {
+  switch (why) {
+    case CommandVerdict::kDisabled:
+      return by.disabled;
+    case CommandVerdict::kUnsigned:
+      return by.unsigned_commands;
+    case CommandVerdict::kBadTag:
+      return by.bad_tag;
+    case CommandVerdict::kReplayed:
+      return by.replayed;
+    case CommandVerdict::kClock:
+      return by.clock;
+    case CommandVerdict::kQueueFull:
+      return by.queue_full;
+    case CommandVerdict::kAccepted:  // not a rejection; not reached
+    case CommandVerdict::kInvalid:
+      break;
+  }
+  return by.invalid;
+}
+
 }  // namespace
 
 LcmPublisher::LcmPublisher(PublisherConfig config, CommandHandler on_command)
-    : config_(std::move(config)), on_command_(std::move(on_command)) {
+    : config_(std::move(config)),
+      on_command_(std::move(on_command)),
+      gate_(config_.commands, realtime_now_ns()) {
+  counters_.commands_enabled = config_.commands.enabled;
+  counters_.commands_authenticated = config_.commands.key.has_value();
   if (!std::isfinite(config_.loop_period_s) || config_.loop_period_s <= 0.0) {
     throw std::invalid_argument("loop period must be > 0 s");
   }
@@ -85,7 +120,19 @@ LcmPublisher::LcmPublisher(PublisherConfig config, CommandHandler on_command)
                  config_.url.c_str());
     return;
   }
-  lcm_->lcm.subscribeFunction(
+  lcm_->commands = &lcm_->lcm;
+  if (!config_.command_url.empty() && config_.command_url != config_.url) {
+    lcm_->own_command_lcm = std::make_unique<lcm::LCM>(config_.command_url);
+    lcm_->commands = lcm_->own_command_lcm.get();
+    if (!lcm_->commands->good()) {
+      lcm_->commands = nullptr;
+      std::fprintf(stderr, "hil-monitor: cannot create LCM on '%s': no HIL_COMMAND\n",
+                   config_.command_url.c_str());
+      return;
+    }
+  }
+  // Subscribed even while commands are off, so that what arrives is counted.
+  lcm_->commands->subscribeFunction(
       std::string(kCommandChannel),
       +[](const lcm::ReceiveBuffer* buffer, const std::string&, LcmPublisher* self) {
         self->dispatch_command(buffer->data, buffer->data_size);
@@ -168,39 +215,43 @@ bool LcmPublisher::publish_result(std::string_view channel, PublishStatus status
 }
 
 int LcmPublisher::handle_commands(int timeout_ms) {
-  if (!counters_.lcm_available) {
+  if (lcm_->commands == nullptr) {
     std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms));
     return 0;
   }
   const std::uint64_t before = counters_.commands_received - counters_.commands_rejected;
   int wait_ms = timeout_ms;
-  while (lcm_->lcm.handleTimeout(wait_ms) > 0) wait_ms = 0;  // then drain what is queued
+  while (lcm_->commands->handleTimeout(wait_ms) > 0) wait_ms = 0;  // then drain what is queued
   return static_cast<int>(counters_.commands_received - counters_.commands_rejected - before);
 }
 
 void LcmPublisher::dispatch_command(const void* data, std::size_t size) {
   ++counters_.commands_received;
-  hil::hil_command_t message;
-  if (message.decode(data, 0, static_cast<int>(size)) < 0) {
-    ++counters_.commands_rejected;
-    std::fprintf(stderr, "hil-monitor: rejected HIL_COMMAND: not a hil_command_t (%zu bytes)\n",
-                 size);
+  const CommandCheck check = gate_.check(data, size, realtime_now_ns());
+  if (!check.command) {
+    reject_command(check.verdict, check.sequence, check.error);
     return;
   }
-  const CommandDecodeResult result = to_command(message);
-  if (!result.command) {
-    ++counters_.commands_rejected;
-    std::fprintf(stderr, "hil-monitor: rejected HIL_COMMAND sequence %lld: %s\n",
-                 static_cast<long long>(message.sequence), result.error.c_str());
-    return;
+  if (on_command_ && !on_command_(*check.command)) {
+    reject_command(CommandVerdict::kQueueFull, check.sequence,
+                   std::string(rt::to_string(check.command->type)) +
+                       " dropped: the loop's command queue is full");
   }
-  if (on_command_ && !on_command_(*result.command)) {
-    ++counters_.commands_rejected;
-    std::fprintf(stderr,
-                 "hil-monitor: HIL_COMMAND sequence %lld (%s) dropped: the loop's "
-                 "command queue is full\n",
-                 static_cast<long long>(message.sequence), rt::to_string(result.command->type));
-  }
+}
+
+// Printed once per cause: a flood of foreign or forged datagrams must not flood the
+// journal; HIL_STATS keeps the counts.
+void LcmPublisher::reject_command(CommandVerdict why, std::int64_t sequence,
+                                  const std::string& error) {
+  ++counters_.commands_rejected;
+  ++rejection_counter(counters_.commands_rejected_by, why);
+  const std::uint32_t bit = 1U << static_cast<unsigned>(why);
+  if ((rejection_causes_reported_ & bit) != 0) return;
+  rejection_causes_reported_ |= bit;
+  std::fprintf(stderr,
+               "hil-monitor: rejected HIL_COMMAND (sequence %lld): %s; further ones of this "
+               "kind are only counted (HIL_STATS monitor_commands_rejected_*)\n",
+               static_cast<long long>(sequence), error.c_str());
 }
 
 }  // namespace hil::monitor

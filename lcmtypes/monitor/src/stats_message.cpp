@@ -109,6 +109,16 @@ void fill_stats_message(const rt::Snapshot& snapshot, const MonitorCounters& mon
   message.monitor_publish_errors = as_i64(monitor.publish_errors);
   message.monitor_commands_received = as_i64(monitor.commands_received);
   message.monitor_commands_rejected = as_i64(monitor.commands_rejected);
+  message.commands_enabled = monitor.commands_enabled ? 1 : 0;
+  message.commands_authenticated = monitor.commands_authenticated ? 1 : 0;
+  const CommandRejections& by = monitor.commands_rejected_by;
+  message.monitor_commands_rejected_disabled = as_i64(by.disabled);
+  message.monitor_commands_rejected_invalid = as_i64(by.invalid);
+  message.monitor_commands_rejected_unsigned = as_i64(by.unsigned_commands);
+  message.monitor_commands_rejected_bad_tag = as_i64(by.bad_tag);
+  message.monitor_commands_rejected_replayed = as_i64(by.replayed);
+  message.monitor_commands_rejected_clock = as_i64(by.clock);
+  message.monitor_commands_rejected_queue_full = as_i64(by.queue_full);
 }
 
 }  // namespace hil::monitor

@@ -189,6 +189,15 @@ std::unique_ptr<MessageColumns> stats_columns() {
   t->add("monitor_publish_errors", &M::monitor_publish_errors);
   t->add("monitor_commands_received", &M::monitor_commands_received);
   t->add("monitor_commands_rejected", &M::monitor_commands_rejected);
+  t->add("commands_enabled", &M::commands_enabled);
+  t->add("commands_authenticated", &M::commands_authenticated);
+  t->add("monitor_commands_rejected_disabled", &M::monitor_commands_rejected_disabled);
+  t->add("monitor_commands_rejected_invalid", &M::monitor_commands_rejected_invalid);
+  t->add("monitor_commands_rejected_unsigned", &M::monitor_commands_rejected_unsigned);
+  t->add("monitor_commands_rejected_bad_tag", &M::monitor_commands_rejected_bad_tag);
+  t->add("monitor_commands_rejected_replayed", &M::monitor_commands_rejected_replayed);
+  t->add("monitor_commands_rejected_clock", &M::monitor_commands_rejected_clock);
+  t->add("monitor_commands_rejected_queue_full", &M::monitor_commands_rejected_queue_full);
   return t;
 }
 

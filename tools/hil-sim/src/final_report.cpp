@@ -7,7 +7,20 @@
 
 namespace hil::sim {
 
-void print_final_report(std::ostream& out, const rt::Snapshot& s, const rt::SimConfig& config) {
+std::string describe_commands(const rt::CommandSettings& commands, bool lcm) {
+  if (!lcm) return "off (--no-lcm)";
+  if (!commands.enabled) {
+    return "off (enable with commands.enabled in hil.yaml or --accept-commands)";
+  }
+  return "on, " +
+         (commands.key_file.empty()
+              ? std::string("UNSIGNED (anyone who reaches the group may command)")
+              : "signed only (HMAC-SHA256, key " + commands.key_file.string() + ")") +
+         ", on " + commands.url;
+}
+
+void print_final_report(std::ostream& out, const rt::Snapshot& s, const rt::SimConfig& config,
+                        const monitor::MonitorCounters* monitor) {
   const rt::LatencySummary latency = rt::summarize_latency(s.loop);
   const rt::RxStats& rx = s.rx;
   out << std::fixed << std::setprecision(3);
@@ -42,7 +55,17 @@ void print_final_report(std::ostream& out, const rt::Snapshot& s, const rt::SimC
       << s.bus.reconnects << "\n";
   out << "  vehicle: speed over ground " << s.outputs.speed_over_ground_mps << " m/s, model time "
       << s.outputs.time_s << " s\n";
-  out << "  commands: applied " << s.commands_applied << ", rejected " << s.commands_rejected
+  out << "  commands: "
+      << describe_commands(config.commands, monitor != nullptr)
+      << "\n";
+  if (monitor != nullptr) {
+    const monitor::CommandRejections& by = monitor->commands_rejected_by;
+    out << "    received " << monitor->commands_received << ", rejected "
+        << monitor->commands_rejected << " (disabled " << by.disabled << ", invalid " << by.invalid
+        << ", unsigned " << by.unsigned_commands << ", bad tag " << by.bad_tag << ", replayed "
+        << by.replayed << ", clock " << by.clock << ", queue full " << by.queue_full << ")\n";
+  }
+  out << "    by the loop: applied " << s.commands_applied << ", rejected " << s.commands_rejected
       << "\n";
 }
 

@@ -16,6 +16,8 @@
 #include "hil/can/socketcan_bus.hpp"
 #include "hil/dbc/database.hpp"
 #include "hil/model/vehicle_factory.hpp"
+#include "hil/monitor/channels.hpp"
+#include "hil/monitor/command_auth.hpp"
 #include "hil/rt/clock.hpp"
 #include "hil/rt/engine.hpp"
 #include "hil/rt/realtime_setup.hpp"
@@ -44,6 +46,10 @@ constexpr const char* kDescription =
     "Real time: SCHED_FIFO at loop.priority, mlockall, prefaulted memory, optional CPU\n"
     "affinity (needs root or CAP_SYS_NICE + CAP_IPC_LOCK). Without them hil-sim prints one\n"
     "warning and runs best-effort, unless --require-rt is given.\n\n"
+    "Commands (HIL_COMMAND over LCM: reset, pause, road friction, fault injection) are\n"
+    "refused unless enabled (commands.enabled in hil.yaml or --accept-commands); with a\n"
+    "key (commands.key_file or --command-key-file) only HMAC-SHA256-signed commands with a\n"
+    "fresh sequence are taken (see hil-command). Every refused command is counted by cause.\n\n"
     "SIGINT/SIGTERM stop the loop cleanly and print the final statistics. Under systemd\n"
     "(Type=notify) it sends READY=1 once the loop runs and WATCHDOG=1 only while the loop\n"
     "advances.";
@@ -54,15 +60,22 @@ constexpr const char* kFooter =
     "  1  internal error\n"
     "  2  invalid command line\n"
     "  3  configuration error: hil.yaml, the DBC or the vehicle file (the message names\n"
-    "     the file and line)\n"
+    "     the file and line), or a command key file that is unreadable, shorter than 32\n"
+    "     bytes or open to group or others\n"
     "  4  --require-rt given and SCHED_FIFO, mlockall or the CPU affinity could not be set\n"
     "  5  the CAN interface cannot be opened\n\n"
     "EXAMPLES\n"
     "  ip link add dev vcan0 type vcan && ip link set vcan0 up\n"
     "  hil-sim --config config/hil.yaml --interface vcan0 --duration 20\n"
-    "  hil-sim --config config/hil.yaml --check\n\n"
+    "  hil-sim --config config/hil.yaml --check\n"
+    "  hil-sim --config config/hil.yaml --lcm-url 'udpm://239.255.76.67:7667?ttl=1' \\\n"
+    "          --accept-commands --command-url 'udpm://239.255.76.68:7668?ttl=0' \\\n"
+    "          --command-key-file /etc/hil-sim/command.key\n\n"
+    "ENVIRONMENT\n"
+    "  HIL_ACCEPT_COMMANDS=1, HIL_COMMAND_URL, HIL_COMMAND_KEY_FILE: the same as the\n"
+    "  options (for systemd drop-ins: LoadCredential= and HIL_COMMAND_KEY_FILE=%d/...).\n\n"
     "See docs/rt.md for the loop, the miss policy, timeouts and fallbacks, and every\n"
-    "key of the configuration file.";
+    "key of the configuration file; docs/lcm.md for monitoring and signed commands.";
 
 struct Options {
   std::string config_file;
@@ -73,6 +86,9 @@ struct Options {
   std::string lcm_url;
   bool lcm_can = false;
   bool no_lcm = false;
+  bool accept_commands = false;
+  std::string command_url;
+  std::string command_key_file;
   int priority = -1;
   int cpu = -2;
   double road_friction = -1.0;  // < 0: not given
@@ -130,6 +146,7 @@ int run(const Options& options) {
   hil::rt::SimConfig config;
   hil::dbc::Database database;
   std::unique_ptr<hil::model::VehicleModel> model;
+  hil::monitor::CommandPolicy commands;
   try {
     config = hil::rt::load_sim_config(options.config_file);
     if (!options.interface.empty()) config.interface = options.interface;
@@ -137,6 +154,17 @@ int run(const Options& options) {
     if (options.priority >= 0) config.loop.priority = options.priority;
     if (options.cpu >= -1) config.loop.cpu = options.cpu;
     if (options.road_friction >= 0.0) config.road_friction = options.road_friction;
+    if (options.accept_commands) config.commands.enabled = true;
+    if (!options.command_url.empty()) config.commands.url = options.command_url;
+    if (!options.command_key_file.empty()) config.commands.key_file = options.command_key_file;
+    if (config.commands.url.empty()) {
+      config.commands.url =
+          options.lcm_url.empty() ? std::string(hil::monitor::kDefaultLcmUrl) : options.lcm_url;
+    }
+    // Checked whenever named, so that a bad key stops the start-up, not the first command.
+    if (!config.commands.key_file.empty()) {
+      commands.key = hil::monitor::load_command_key(config.commands.key_file);
+    }
     database = hil::dbc::parse_file(config.dbc_file);
     hil::rt::validate_sim_config(config, database);
     model = hil::model::load_vehicle_model(config.vehicle_file);
@@ -185,6 +213,13 @@ int run(const Options& options) {
   monitor_options.publish_can = options.lcm_can;
   monitor_options.loop_period_s = static_cast<double>(config.loop.period_ns) * 1e-9;
   monitor_options.enabled = !options.no_lcm;
+  monitor_options.command_url = config.commands.url;
+  commands.enabled = config.commands.enabled;
+  commands.max_clock_offset_ns =
+      static_cast<std::int64_t>(std::llround(config.commands.max_clock_offset_s * 1e9));
+  monitor_options.commands = std::move(commands);
+  std::cout << "hil-sim: HIL_COMMAND "
+            << hil::sim::describe_commands(config.commands, monitor_options.enabled) << std::endl;
   std::unique_ptr<hil::sim::MonitorSink> sink = hil::sim::make_monitor_sink(monitor_options);
   handoff->frames.enable(sink->frames_wanted());
 
@@ -257,7 +292,7 @@ int run(const Options& options) {
   loop.join();
   const hil::rt::Snapshot& final_snapshot = engine->snapshot();
   sink->on_stop(final_snapshot);
-  hil::sim::print_final_report(std::cout, final_snapshot, config);
+  hil::sim::print_final_report(std::cout, final_snapshot, config, sink->counters());
   return kExitOk;
 }
 
@@ -288,14 +323,29 @@ int main(int argc, char** argv) {
   app.add_option("--road-friction", options.road_friction,
                  "Road friction scale, 1 for the tire data as is (overrides road_friction)")
       ->check(CLI::Range(0.0, 10.0));
-  app.add_option(
-      "--lcm-url", options.lcm_url,
-      "LCM URL for HIL_STATE/HIL_STATS/HIL_COMMAND (default: udpm://239.255.76.67:7667?ttl=0)");
+  app.add_option("--lcm-url", options.lcm_url,
+                 "LCM URL for HIL_STATE/HIL_STATS (and HIL_COMMAND unless --command-url) "
+                 "(default: udpm://239.255.76.67:7667?ttl=0)");
   app.add_flag("--lcm-can", options.lcm_can, "Also publish every frame on HIL_CAN");
   app.add_flag("--no-lcm", options.no_lcm,
                "Run without LCM monitoring (no HIL_STATE/HIL_STATS, no HIL_COMMAND)")
       ->excludes("--lcm-url")
       ->excludes("--lcm-can");
+  app.add_flag("--accept-commands", options.accept_commands,
+               "Take HIL_COMMAND (sets commands.enabled); without it and without the key in "
+               "hil.yaml every command is refused and counted as disabled")
+      ->envname("HIL_ACCEPT_COMMANDS")
+      ->excludes("--no-lcm");
+  app.add_option("--command-url", options.command_url,
+                 "LCM URL HIL_COMMAND is taken on (overrides commands.url; default: the "
+                 "--lcm-url), e.g. udpm://239.255.76.68:7668?ttl=0 while state goes out with ttl=1")
+      ->envname("HIL_COMMAND_URL")
+      ->excludes("--no-lcm");
+  app.add_option("--command-key-file", options.command_key_file,
+                 "Shared key (32+ bytes, mode 0400 or 0600) that every command must be signed "
+                 "with (overrides commands.key_file); under systemd %d/hil-command-key "
+                 "(LoadCredential=)")
+      ->envname("HIL_COMMAND_KEY_FILE");
   app.add_flag("--check", options.check_only,
                "Validate the configuration against the DBC and the vehicle file, then exit");
   try {

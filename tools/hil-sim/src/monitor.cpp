@@ -12,6 +12,8 @@ monitor::PublisherConfig publisher_config(const MonitorOptions& options) {
   if (!options.lcm_url.empty()) config.url = options.lcm_url;
   config.loop_period_s = options.loop_period_s;
   config.publish_can = options.publish_can;
+  config.command_url = options.command_url;
+  config.commands = options.commands;
   return config;
 }
 
@@ -37,6 +39,7 @@ class LcmSink final : public MonitorSink {
   void on_stop(const rt::Snapshot& final_snapshot) override {
     publisher_.publish_stats(final_snapshot);
   }
+  const monitor::MonitorCounters* counters() const override { return &publisher_.counters(); }
 
  private:
   rt::CommandQueue* queue_ = nullptr;
@@ -53,6 +56,7 @@ class PacingSink final : public MonitorSink {
     std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms));
   }
   void on_stop(const rt::Snapshot&) override {}
+  const monitor::MonitorCounters* counters() const override { return nullptr; }
 };
 
 }  // namespace

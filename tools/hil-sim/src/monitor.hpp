@@ -6,6 +6,8 @@
 #include <memory>
 #include <string>
 
+#include "hil/monitor/command_gate.hpp"
+#include "hil/monitor/monitor_counters.hpp"
 #include "hil/rt/handoff.hpp"
 
 namespace hil::sim {
@@ -15,6 +17,8 @@ struct MonitorOptions {
   std::string lcm_url;  // empty: the publisher's default
   bool publish_can = false;
   double loop_period_s = 1e-3;
+  std::string command_url;  // empty: lcm_url
+  monitor::CommandPolicy commands;
 };
 
 class MonitorSink {
@@ -25,6 +29,8 @@ class MonitorSink {
   virtual void on_frame(const rt::FrameRecord& record, std::uint64_t tick) = 0;
   virtual void poll(int timeout_ms, rt::CommandQueue& commands) = 0;
   virtual void on_stop(const rt::Snapshot& final_snapshot) = 0;
+  // The monitor's own counts (commands received and rejected by cause); null: none kept.
+  virtual const monitor::MonitorCounters* counters() const = 0;
 };
 
 // The LCM publisher (hil_monitor), unless disabled. Without LCM (no route, bad URL)

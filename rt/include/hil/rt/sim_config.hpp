@@ -125,6 +125,14 @@ struct LoopSettings {
   std::uint32_t max_step_periods = 10;
 };
 
+// HIL_COMMAND (the `commands:` key): off unless enabled; see docs/lcm.md.
+struct CommandSettings {
+  bool enabled = false;
+  std::string url;                     // empty: the monitoring URL
+  std::filesystem::path key_file;      // resolved against the YAML's folder; empty: unsigned
+  double max_clock_offset_s = 5.0;     // signed commands: |sequence - CLOCK_REALTIME| limit
+};
+
 struct SimConfig {
   std::filesystem::path file;          // this YAML, named in error messages
   std::filesystem::path dbc_file;      // resolved against the YAML's folder
@@ -136,6 +144,7 @@ struct SimConfig {
   std::string simulator_node = "SIM";
   std::vector<std::string> simulated_nodes;
   FallbackConfig fallback;
+  CommandSettings commands;
   std::vector<InputMessageConfig> inputs;
   std::vector<OutputMessageConfig> outputs;
 };

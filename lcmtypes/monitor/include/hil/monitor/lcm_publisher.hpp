@@ -1,6 +1,7 @@
 #pragma once
 // The monitor's LCM side: publishes the loop's snapshots on HIL_STATE / HIL_STATS
-// (and frames on HIL_CAN when enabled), and hands HIL_COMMAND messages to a callback.
+// (and frames on HIL_CAN when enabled), and hands HIL_COMMAND messages that pass the
+// command gate (off by default, optionally signed; command_gate.hpp) to a callback.
 // Runs on a non-real-time thread; one thread calls all of it. LCM trouble (an URL
 // that cannot be created, a failing publish) is reported once on stderr and counted,
 // never thrown: the simulator keeps running without monitoring.
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "hil/monitor/channels.hpp"
+#include "hil/monitor/command_gate.hpp"
 #include "hil/monitor/monitor_counters.hpp"
 #include "hil/rt/command.hpp"
 #include "hil/rt/frame_record.hpp"
@@ -29,12 +31,16 @@ struct PublisherConfig {
   double state_rate_hz = kMaxStateRateHz;
   double stats_rate_hz = 1.0;  // HIL_STATS, by the loop's monotonic time; 0 disables
   bool publish_can = false;    // HIL_CAN: one message per frame given to publish_frame()
+  // HIL_COMMAND is taken on this URL (its own LCM instance) instead of `url`, so that
+  // state can leave the host (ttl=1) while commands stay on it (ttl=0). Empty: `url`.
+  std::string command_url;
+  CommandPolicy commands;  // off by default
 };
 
 class LcmPublisher {
  public:
-  // Takes a valid command to the loop; false: it could not (queue full), and the
-  // command is counted as rejected.
+  // Takes a command that passed the gate to the loop; false: it could not (queue
+  // full), and the command is counted as rejected.
   using CommandHandler = std::function<bool(const rt::Command&)>;
 
   // Throws std::invalid_argument for a configuration out of range (before any LCM).
@@ -55,8 +61,8 @@ class LcmPublisher {
   void publish_frame(const rt::FrameRecord& record, std::uint64_t tick);
 
   // Waits up to timeout_ms for HIL_COMMAND messages, then dispatches all that are
-  // queued; returns how many valid commands went to the callback. Without LCM it
-  // just sleeps timeout_ms, so a caller's loop keeps its pace.
+  // queued; returns how many commands the callback took. Without LCM it just sleeps
+  // timeout_ms, so a caller's loop keeps its pace.
   int handle_commands(int timeout_ms);
 
   const MonitorCounters& counters() const { return counters_; }
@@ -68,6 +74,7 @@ class LcmPublisher {
   void publish_state(const rt::Snapshot& snapshot);
   bool publish_result(std::string_view channel, PublishStatus status);
   void dispatch_command(const void* data, std::size_t size);
+  void reject_command(CommandVerdict why, std::int64_t sequence, const std::string& error);
 
   PublisherConfig config_;
   CommandHandler on_command_;
@@ -81,6 +88,8 @@ class LcmPublisher {
   bool have_stats_ = false;
   std::int64_t last_stats_ns_ = 0;
   bool publish_error_reported_ = false;
+  CommandGate gate_;
+  std::uint32_t rejection_causes_reported_ = 0;  // bit per cause: printed once each
   std::unique_ptr<Lcm> lcm_;
 };
 
