@@ -2,3 +2,4 @@
 foreach(tool hil-sim hil-ecu hil-latency hil-dbc hil-log hil-tire hil-offline)
   add_subdirectory(${tool})
 endforeach()
+add_subdirectory(hil-command)
