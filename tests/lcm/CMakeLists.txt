@@ -21,7 +21,7 @@ hil_warnings(hil_lcm_test_support)
 
 hil_gtest(NAME test_lcm_monitor
   SOURCES test_latency_percentile.cpp test_messages.cpp test_command_message.cpp
-          test_publisher_config.cpp
+          test_publisher_config.cpp test_command_auth.cpp test_command_gate.cpp
   LIBS hil_monitor hil_log_reader hil_lcm_test_support)
 
 hil_gtest(NAME test_lcm_log_file
@@ -37,6 +37,8 @@ add_executable(test_lcm_roundtrip test_lcm_roundtrip.cpp)
 hil_warnings(test_lcm_roundtrip)
 target_link_libraries(test_lcm_roundtrip PRIVATE hil_monitor hil_log_reader hil_lcm_test_support
                       GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_lcm_roundtrip PRIVATE HIL_COMMAND_EXE="$<TARGET_FILE:hil-command>")
+add_dependencies(test_lcm_roundtrip hil-command)
 gtest_discover_tests(test_lcm_roundtrip
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   PROPERTIES LABELS unit RUN_SERIAL TRUE ENVIRONMENT "HIL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
@@ -47,3 +49,9 @@ hil_gtest(NAME test_lcm_publisher_timing
   SOURCES test_publisher_timing.cpp
   LIBS hil_monitor hil_lcm_test_support
   LABELS timing)
+
+# hil-sim's start-up check of the command key file (exit 3), through --check.
+add_test(NAME hil_sim_command_key_check
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil-sim-key-check $<TARGET_FILE:hil-sim>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(hil_sim_command_key_check PROPERTIES LABELS unit)

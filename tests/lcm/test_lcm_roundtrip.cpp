@@ -20,6 +20,7 @@
 
 #include "csv_table.hpp"
 #include "hil/hil_command_t.hpp"
+#include "hil/monitor/command_auth.hpp"
 #include "hil/monitor/lcm_publisher.hpp"
 #include "loopback_multicast.hpp"
 #include "subprocess.hpp"
@@ -308,10 +309,24 @@ TEST_F(LcmRoundTrip, FramesAreRecordedOnHilCanWithDirectionAndPayload) {
   }
 }
 
+// Handles commands until the publisher has counted `expected` received (or 2 s).
+void handle_until_received(LcmPublisher& publisher, std::uint64_t expected) {
+  for (int i = 0; i < 200 && publisher.counters().commands_received < expected; ++i) {
+    publisher.handle_commands(10);
+  }
+}
+
+std::int64_t realtime_now_ns() {
+  timespec now{};
+  clock_gettime(CLOCK_REALTIME, &now);
+  return static_cast<std::int64_t>(now.tv_sec) * 1'000'000'000 + now.tv_nsec;
+}
+
 TEST_F(LcmRoundTrip, CommandsReachTheCallbackAndInvalidOnesAreCounted) {
   const std::string url = url_for_port(7714);
   PublisherConfig config;
   config.url = url;
+  config.commands.enabled = true;  // unsigned: no key
   std::vector<hil::rt::Command> received;
   bool queue_full = false;
   LcmPublisher publisher(config, [&](const hil::rt::Command& c) {
@@ -333,22 +348,130 @@ TEST_F(LcmRoundTrip, CommandsReachTheCallbackAndInvalidOnesAreCounted) {
   const std::uint8_t garbage[5] = {1, 2, 3, 4, 5};
   sender.publish("HIL_COMMAND", garbage, sizeof garbage);
 
-  for (int i = 0; i < 200 && publisher.counters().commands_received < 3; ++i) {
-    publisher.handle_commands(10);
-  }
+  handle_until_received(publisher, 3);
   ASSERT_EQ(received.size(), 1u);
   EXPECT_EQ(received[0].type, hil::rt::CommandType::kPause);
   EXPECT_EQ(publisher.counters().commands_received, 3u);
   EXPECT_EQ(publisher.counters().commands_rejected, 2u);
+  EXPECT_EQ(publisher.counters().commands_rejected_by.invalid, 2u);
 
   // A valid command the loop cannot take (its queue is full) is counted, not lost silently.
   queue_full = true;
   sender.publish("HIL_COMMAND", &pause);
-  for (int i = 0; i < 200 && publisher.counters().commands_received < 4; ++i) {
-    publisher.handle_commands(10);
-  }
+  handle_until_received(publisher, 4);
   EXPECT_EQ(received.size(), 1u);
   EXPECT_EQ(publisher.counters().commands_rejected, 3u);
+  EXPECT_EQ(publisher.counters().commands_rejected_by.queue_full, 1u);
+}
+
+TEST_F(LcmRoundTrip, CommandsAreIgnoredAndCountedUnlessEnabled) {
+  const std::string url = url_for_port(7717);
+  PublisherConfig config;  // the default: commands off
+  config.url = url;
+  int applied = 0;
+  LcmPublisher publisher(config, [&](const hil::rt::Command&) { return ++applied > 0; });
+  ASSERT_TRUE(publisher.lcm_available());
+  EXPECT_FALSE(publisher.counters().commands_enabled);
+  lcm::LCM sender(url);
+  hil::hil_command_t pause{};
+  pause.sequence = realtime_now_ns();
+  pause.command = hil::hil_command_t::PAUSE;
+  sender.publish("HIL_COMMAND", &pause);
+  sender.publish("HIL_COMMAND", &pause);
+  handle_until_received(publisher, 2);
+  EXPECT_EQ(applied, 0);
+  EXPECT_EQ(publisher.counters().commands_received, 2u);
+  EXPECT_EQ(publisher.counters().commands_rejected_by.disabled, 2u);
+  EXPECT_EQ(publisher.counters().commands_rejected, 2u);
+}
+
+// The rig's setup: a key, commands on their own URL. hil-command signs one with the
+// key file; forged, replayed and unsigned ones are refused by cause; the signed one
+// is applied exactly once.
+TEST_F(LcmRoundTrip, OnlySignedFreshCommandsOnTheCommandUrlAreApplied) {
+  const std::string state_url = url_for_port(7718);
+  const std::string command_url = url_for_port(7719);
+  std::vector<std::uint8_t> key_bytes(32);
+  for (std::size_t i = 0; i < key_bytes.size(); ++i) key_bytes[i] = static_cast<std::uint8_t>(i * 7);
+  const std::string key_file = path("command.key");
+  const std::string wrong_key_file = path("wrong.key");
+  {
+    std::ofstream(key_file, std::ios::binary)
+        .write(reinterpret_cast<const char*>(key_bytes.data()), 32);
+    std::ofstream(wrong_key_file, std::ios::binary) << std::string(32, 'w');
+  }
+  fs::permissions(key_file, fs::perms::owner_read);
+  fs::permissions(wrong_key_file, fs::perms::owner_read);
+
+  PublisherConfig config;
+  config.url = state_url;
+  config.command_url = command_url;
+  config.commands.enabled = true;
+  config.commands.key = hil::monitor::load_command_key(key_file);
+  std::vector<hil::rt::Command> applied;
+  LcmPublisher publisher(config, [&](const hil::rt::Command& c) {
+    applied.push_back(c);
+    return true;
+  });
+  ASSERT_TRUE(publisher.lcm_available());
+  EXPECT_TRUE(publisher.counters().commands_enabled);
+  EXPECT_TRUE(publisher.counters().commands_authenticated);
+
+  // A signed command on the state URL never reaches the gate: nobody listens there.
+  lcm::LCM on_state_url(state_url);
+  lcm::LCM sender(command_url);
+  hil::hil_command_t pause{};
+  pause.sequence = realtime_now_ns();
+  pause.command = hil::hil_command_t::PAUSE;
+  hil::monitor::sign_command(*config.commands.key, pause);
+  on_state_url.publish("HIL_COMMAND", &pause);
+  publisher.handle_commands(200);
+  EXPECT_EQ(publisher.counters().commands_received, 0u);
+
+  // Signed: applied. Sent again (a replay): refused.
+  sender.publish("HIL_COMMAND", &pause);
+  handle_until_received(publisher, 1);
+  sender.publish("HIL_COMMAND", &pause);
+  handle_until_received(publisher, 2);
+  // Unsigned, and forged (signed with another key).
+  hil::hil_command_t resume{};
+  resume.sequence = realtime_now_ns();
+  resume.command = hil::hil_command_t::RESUME;
+  sender.publish("HIL_COMMAND", &resume);
+  handle_until_received(publisher, 3);
+  hil::monitor::sign_command(hil::monitor::load_command_key(wrong_key_file), resume);
+  sender.publish("HIL_COMMAND", &resume);
+  handle_until_received(publisher, 4);
+  ASSERT_EQ(applied.size(), 1u);
+  EXPECT_EQ(applied[0].type, hil::rt::CommandType::kPause);
+
+  // hil-command with the right key and with the wrong one.
+  const std::string out = path("hil-command.out");
+  ASSERT_EQ(hil::test::run_command({HIL_COMMAND_EXE, "--lcm-url", command_url, "--key-file",
+                                    key_file, "friction", "0.3"},
+                                   out),
+            0)
+      << hil::test::read_text(out);
+  handle_until_received(publisher, 5);
+  ASSERT_EQ(hil::test::run_command({HIL_COMMAND_EXE, "--lcm-url", command_url, "--key-file",
+                                    wrong_key_file, "resume"},
+                                   out),
+            0)
+      << hil::test::read_text(out);
+  handle_until_received(publisher, 6);
+
+  ASSERT_EQ(applied.size(), 2u);
+  EXPECT_EQ(applied[1].type, hil::rt::CommandType::kSetRoadFriction);
+  EXPECT_EQ(applied[1].value, 0.3);
+  const hil::monitor::MonitorCounters& counts = publisher.counters();
+  EXPECT_EQ(counts.commands_received, 6u);
+  EXPECT_EQ(counts.commands_rejected, 4u);
+  EXPECT_EQ(counts.commands_rejected_by.replayed, 1u);
+  EXPECT_EQ(counts.commands_rejected_by.unsigned_commands, 1u);
+  EXPECT_EQ(counts.commands_rejected_by.bad_tag, 2u);
+  EXPECT_EQ(counts.commands_rejected_by.disabled + counts.commands_rejected_by.invalid +
+                counts.commands_rejected_by.clock + counts.commands_rejected_by.queue_full,
+            0u);
 }
 
 TEST(LcmPublisherFailure, SurvivesAnUrlThatCannotBeCreated) {

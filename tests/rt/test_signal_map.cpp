@@ -123,6 +123,30 @@ TEST(SignalMap, RoadFrictionDefaultsToTheTireDataAsIs) {
             0.3);
 }
 
+TEST(SignalMap, CommandsAreOffUnlessEnabled) {
+  const CommandSettings off = parse_sim_config(kBase, kFile).commands;
+  EXPECT_FALSE(off.enabled);
+  EXPECT_TRUE(off.url.empty());
+  EXPECT_TRUE(off.key_file.empty());
+  EXPECT_EQ(off.max_clock_offset_s, 5.0);
+  const CommandSettings on =
+      parse_sim_config(std::string(kBase) +
+                           "commands: {enabled: true, url: 'udpm://239.255.76.68:7668?ttl=0', "
+                           "key_file: keys/command.key, max_clock_offset_s: 2}\n",
+                       kFile)
+          .commands;
+  EXPECT_TRUE(on.enabled);
+  EXPECT_EQ(on.url, "udpm://239.255.76.68:7668?ttl=0");
+  EXPECT_EQ(on.key_file, kFile.parent_path() / "keys" / "command.key");  // beside the YAML
+  EXPECT_EQ(on.max_clock_offset_s, 2.0);
+  expect_error(std::string(kBase) + "commands: {enabled: yes please}\n", 12, "key 'enabled'");
+  expect_error(std::string(kBase) + "commands: {key: k}\n", 12, "unknown key 'key'");
+  expect_error(std::string(kBase) + "commands: {max_clock_offset_s: 0}\n", 12,
+               "key 'max_clock_offset_s'");
+  expect_error(std::string(kBase) + "commands: {max_clock_offset_s: 1e9}\n", 12,
+               "at most 3600 s");
+}
+
 TEST(SignalMap, InputSentByTheSimulatorIsRejected) {
   expect_error(replace(kBase, "message: ECU_TorqueCmd", "message: SIM_Status"), 4,
                "cannot be an input");

@@ -10,7 +10,8 @@
 namespace hil::monitor {
 namespace {
 
-CommandCheck verdict(CommandVerdict why, std::int64_t sequence, std::string error) {
+CommandCheck verdict(CommandVerdict why, std::optional<std::int64_t> sequence,
+                     std::string error) {
   return {why, std::nullopt, sequence, std::move(error)};
 }
 
@@ -55,7 +56,7 @@ CommandGate::CommandGate(CommandPolicy policy, std::int64_t start_realtime_ns)
 CommandCheck CommandGate::check(const void* data, std::size_t size,
                                 std::int64_t now_realtime_ns) {
   if (!policy_.enabled) {
-    return verdict(CommandVerdict::kDisabled, 0,
+    return verdict(CommandVerdict::kDisabled, std::nullopt,
                    "commands are off (hil.yaml commands.enabled, hil-sim --accept-commands)");
   }
   hil::hil_command_t message;
@@ -68,7 +69,7 @@ CommandCheck CommandGate::check(const void* data, std::size_t size,
     }
   }
   if (decoded < 0) {
-    return verdict(CommandVerdict::kInvalid, 0,
+    return verdict(CommandVerdict::kInvalid, std::nullopt,
                    "not a hil_command_t (" + std::to_string(size) + " bytes)");
   }
   if (policy_.key) {

@@ -241,17 +241,19 @@ void LcmPublisher::dispatch_command(const void* data, std::size_t size) {
 
 // Printed once per cause: a flood of foreign or forged datagrams must not flood the
 // journal; HIL_STATS keeps the counts.
-void LcmPublisher::reject_command(CommandVerdict why, std::int64_t sequence,
+void LcmPublisher::reject_command(CommandVerdict why, std::optional<std::int64_t> sequence,
                                   const std::string& error) {
   ++counters_.commands_rejected;
   ++rejection_counter(counters_.commands_rejected_by, why);
   const std::uint32_t bit = 1U << static_cast<unsigned>(why);
   if ((rejection_causes_reported_ & bit) != 0) return;
   rejection_causes_reported_ |= bit;
+  const std::string which =
+      sequence ? " (sequence " + std::to_string(*sequence) + ")" : std::string();
   std::fprintf(stderr,
-               "hil-monitor: rejected HIL_COMMAND (sequence %lld): %s; further ones of this "
-               "kind are only counted (HIL_STATS monitor_commands_rejected_*)\n",
-               static_cast<long long>(sequence), error.c_str());
+               "hil-monitor: rejected HIL_COMMAND%s: %s; further ones of this kind are only "
+               "counted (HIL_STATS monitor_commands_rejected_*)\n",
+               which.c_str(), error.c_str());
 }
 
 }  // namespace hil::monitor

@@ -175,7 +175,9 @@ int run(const Options& options) {
   if (options.check_only) {
     std::cout << "hil-sim: " << options.config_file << ": configuration valid ("
               << config.inputs.size() << " inputs, " << config.outputs.size() << " outputs, DBC "
-              << config.dbc_file.string() << ", vehicle " << model->name() << ")\n";
+              << config.dbc_file.string() << ", vehicle " << model->name() << ")\n"
+              << "hil-sim: HIL_COMMAND " << hil::sim::describe_commands(config.commands, !options.no_lcm)
+              << "\n";
     return kExitOk;
   }
   hil::model::InitialCondition initial;

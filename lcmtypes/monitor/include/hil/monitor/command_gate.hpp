@@ -37,7 +37,7 @@ const char* to_string(CommandVerdict verdict);
 struct CommandCheck {
   CommandVerdict verdict = CommandVerdict::kInvalid;
   std::optional<rt::Command> command;  // set only when accepted
-  std::int64_t sequence = 0;           // as received, when decodable
+  std::optional<std::int64_t> sequence;  // as received, when decoded
   std::string error;                   // why not accepted
 };
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "hil/monitor/channels.hpp"
@@ -74,7 +75,8 @@ class LcmPublisher {
   void publish_state(const rt::Snapshot& snapshot);
   bool publish_result(std::string_view channel, PublishStatus status);
   void dispatch_command(const void* data, std::size_t size);
-  void reject_command(CommandVerdict why, std::int64_t sequence, const std::string& error);
+  void reject_command(CommandVerdict why, std::optional<std::int64_t> sequence,
+                      const std::string& error);
 
   PublisherConfig config_;
   CommandHandler on_command_;
