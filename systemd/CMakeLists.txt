@@ -20,6 +20,11 @@ foreach(unit ${HIL_UNITS})
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${unit} DESTINATION ${HIL_SYSTEMD_UNIT_DIR})
 endforeach()
 install(FILES 80-vcan0.netdev 80-vcan0.network DESTINATION ${HIL_SYSTEMD_NETWORK_DIR})
+# Commands stay off in the units; this drop-in (an example, not active where it is
+# installed) turns them on with the key through LoadCredential=.
+set(HIL_COMMAND_KEY_FILE "${CMAKE_INSTALL_FULL_SYSCONFDIR}/hil-sim/command.key")
+configure_file(hil-sim-commands.conf.in ${CMAKE_CURRENT_BINARY_DIR}/hil-sim-commands.conf @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hil-sim-commands.conf DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/docs/usage.md ${PROJECT_SOURCE_DIR}/docs/systemd.md
         DESTINATION ${CMAKE_INSTALL_DOCDIR} OPTIONAL)
 

@@ -55,3 +55,27 @@ add_test(NAME hil_sim_command_key_check
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil-sim-key-check $<TARGET_FILE:hil-sim>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(hil_sim_command_key_check PROPERTIES LABELS unit)
+
+# libFuzzer target (clang, HIL_FUZZ=ON): HIL_COMMAND datagrams through the command
+# gate, tag check included; the gate's sources compiled once more with coverage.
+if(HIL_FUZZ)
+  set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
+  set(monitor_src ${PROJECT_SOURCE_DIR}/lcmtypes/monitor/src)
+  add_executable(fuzz_lcm_command fuzz/fuzz_command.cpp ${monitor_src}/command_gate.cpp
+                 ${monitor_src}/command_auth.cpp ${monitor_src}/command_message.cpp)
+  hil_warnings(fuzz_lcm_command)
+  target_include_directories(fuzz_lcm_command PRIVATE ${PROJECT_SOURCE_DIR}/lcmtypes/monitor/include)
+  target_compile_options(fuzz_lcm_command PRIVATE ${fuzz_flags})
+  target_link_options(fuzz_lcm_command PRIVATE ${fuzz_flags})
+  target_link_libraries(fuzz_lcm_command PRIVATE hil_lcmtypes hil_rt hil_can PkgConfig::SODIUM)
+  add_dependencies(fuzz fuzz_lcm_command)
+  if(NOT HIL_FUZZ_SECONDS)
+    set(HIL_FUZZ_SECONDS 30)
+  endif()
+  set(corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_command_corpus)
+  add_test(NAME fuzz_lcm_command
+    COMMAND sh -c "mkdir -p \"$2\" && exec \"$1\" -max_total_time=$4 -max_len=4096 -timeout=10 -rss_limit_mb=2048 \"$2\" \"$3\""
+            sh $<TARGET_FILE:fuzz_lcm_command> ${corpus}
+            ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/command_seeds ${HIL_FUZZ_SECONDS})
+  set_tests_properties(fuzz_lcm_command PROPERTIES LABELS fuzz)
+endif()
