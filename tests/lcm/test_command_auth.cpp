@@ -82,8 +82,9 @@ TEST(CommandAuth, HmacSha256MatchesRfc4231) {
             "5bdcc146bf60754e6a042426089575c75a003f089d2739839dec58b964ec3843");
   const std::vector<std::uint8_t> key(131, 0xaa);
   const std::string data = "Test Using Larger Than Block-Size Key - Hash Key First";
-  EXPECT_EQ(hex(hmac_sha256(key, {reinterpret_cast<const std::uint8_t*>(data.data()), data.size()})),
-            "60e431591ee0b67f0d8a26aacbf5b77f8e0bc6213728c5140546040f0ee37f54");
+  EXPECT_EQ(
+      hex(hmac_sha256(key, {reinterpret_cast<const std::uint8_t*>(data.data()), data.size()})),
+      "60e431591ee0b67f0d8a26aacbf5b77f8e0bc6213728c5140546040f0ee37f54");
 }
 
 TEST(CommandAuth, CanonicalBytesAndTagMatchAnIndependentImplementation) {
@@ -158,7 +159,8 @@ TEST_F(KeyFile, GroupOrOtherPermissionsAreRefused) {
     name += std::to_string(mode);
     const fs::path file = write(name, 32, mode);
     const std::string error = load_error(file);
-    EXPECT_NE(error.find("group or others"), std::string::npos) << std::oct << mode << ": " << error;
+    EXPECT_NE(error.find("group or others"), std::string::npos)
+        << std::oct << mode << ": " << error;
     EXPECT_NE(error.find(file.string()), std::string::npos) << error;
   }
 }

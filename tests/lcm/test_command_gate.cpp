@@ -86,12 +86,12 @@ TEST(CommandGate, ASignedFreshCommandIsAcceptedOnceAndItsReplayRefused) {
   EXPECT_EQ(check.sequence, kStart + kSecond);
   EXPECT_EQ(verdict_of(gate, pause, kStart + kSecond), CommandVerdict::kReplayed);
   // An older, authentic one (sent earlier, delivered late) is a replay too.
-  EXPECT_EQ(verdict_of(gate, signed_with(*policy.key, pause_at(kStart + kSecond - 1)),
-                       kStart + kSecond),
-            CommandVerdict::kReplayed);
-  EXPECT_EQ(verdict_of(gate, signed_with(*policy.key, pause_at(kStart + kSecond + 1)),
-                       kStart + kSecond),
-            CommandVerdict::kAccepted);
+  EXPECT_EQ(
+      verdict_of(gate, signed_with(*policy.key, pause_at(kStart + kSecond - 1)), kStart + kSecond),
+      CommandVerdict::kReplayed);
+  EXPECT_EQ(
+      verdict_of(gate, signed_with(*policy.key, pause_at(kStart + kSecond + 1)), kStart + kSecond),
+      CommandVerdict::kAccepted);
 }
 
 TEST(CommandGate, UnsignedForgedAndTamperedCommandsAreRefusedByCause) {

@@ -392,7 +392,8 @@ TEST_F(LcmRoundTrip, OnlySignedFreshCommandsOnTheCommandUrlAreApplied) {
   const std::string state_url = url_for_port(7718);
   const std::string command_url = url_for_port(7719);
   std::vector<std::uint8_t> key_bytes(32);
-  for (std::size_t i = 0; i < key_bytes.size(); ++i) key_bytes[i] = static_cast<std::uint8_t>(i * 7);
+  for (std::size_t i = 0; i < key_bytes.size(); ++i)
+    key_bytes[i] = static_cast<std::uint8_t>(i * 7);
   const std::string key_file = path("command.key");
   const std::string wrong_key_file = path("wrong.key");
   {
@@ -453,10 +454,10 @@ TEST_F(LcmRoundTrip, OnlySignedFreshCommandsOnTheCommandUrlAreApplied) {
             0)
       << hil::test::read_text(out);
   handle_until_received(publisher, 5);
-  ASSERT_EQ(hil::test::run_command({HIL_COMMAND_EXE, "--lcm-url", command_url, "--key-file",
-                                    wrong_key_file, "resume"},
-                                   out),
-            0)
+  ASSERT_EQ(
+      hil::test::run_command(
+          {HIL_COMMAND_EXE, "--lcm-url", command_url, "--key-file", wrong_key_file, "resume"}, out),
+      0)
       << hil::test::read_text(out);
   handle_until_received(publisher, 6);
 

@@ -143,8 +143,7 @@ TEST(SignalMap, CommandsAreOffUnlessEnabled) {
   expect_error(std::string(kBase) + "commands: {key: k}\n", 12, "unknown key 'key'");
   expect_error(std::string(kBase) + "commands: {max_clock_offset_s: 0}\n", 12,
                "key 'max_clock_offset_s'");
-  expect_error(std::string(kBase) + "commands: {max_clock_offset_s: 1e9}\n", 12,
-               "at most 3600 s");
+  expect_error(std::string(kBase) + "commands: {max_clock_offset_s: 1e9}\n", 12, "at most 3600 s");
 }
 
 TEST(SignalMap, InputSentByTheSimulatorIsRejected) {

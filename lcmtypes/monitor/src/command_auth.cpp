@@ -84,12 +84,12 @@ CommandKey load_command_key(const std::filesystem::path& file) {
   }
   if (size < kMinCommandKeyBytes || size > kMaxCommandKeyBytes) {
     sodium_memzero(bytes.data(), bytes.size());
-    throw rt::ConfigError(name + ": the command key file holds " +
-                          (size > kMaxCommandKeyBytes ? "more than " + std::to_string(kMaxCommandKeyBytes)
-                                                      : std::to_string(size)) +
-                          " bytes; a key needs " + std::to_string(kMinCommandKeyBytes) + ".." +
-                          std::to_string(kMaxCommandKeyBytes) +
-                          " (e.g. head -c 32 /dev/urandom > FILE)");
+    throw rt::ConfigError(
+        name + ": the command key file holds " +
+        (size > kMaxCommandKeyBytes ? "more than " + std::to_string(kMaxCommandKeyBytes)
+                                    : std::to_string(size)) +
+        " bytes; a key needs " + std::to_string(kMinCommandKeyBytes) + ".." +
+        std::to_string(kMaxCommandKeyBytes) + " (e.g. head -c 32 /dev/urandom > FILE)");
   }
   std::vector<std::uint8_t> key(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(size));
   sodium_memzero(bytes.data(), bytes.size());
@@ -126,7 +126,7 @@ std::array<std::uint8_t, kCommandTagBytes> hmac_sha256(std::span<const std::uint
 }
 
 std::array<std::uint8_t, kCommandTagBytes> command_tag(const CommandKey& key,
-                                                      const hil::hil_command_t& command) {
+                                                       const hil::hil_command_t& command) {
   return hmac_sha256(key.bytes(), canonical_command_bytes(command));
 }
 

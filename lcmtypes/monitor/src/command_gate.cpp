@@ -10,8 +10,7 @@
 namespace hil::monitor {
 namespace {
 
-CommandCheck verdict(CommandVerdict why, std::optional<std::int64_t> sequence,
-                     std::string error) {
+CommandCheck verdict(CommandVerdict why, std::optional<std::int64_t> sequence, std::string error) {
   return {why, std::nullopt, sequence, std::move(error)};
 }
 
@@ -53,8 +52,7 @@ CommandGate::CommandGate(CommandPolicy policy, std::int64_t start_realtime_ns)
   }
 }
 
-CommandCheck CommandGate::check(const void* data, std::size_t size,
-                                std::int64_t now_realtime_ns) {
+CommandCheck CommandGate::check(const void* data, std::size_t size, std::int64_t now_realtime_ns) {
   if (!policy_.enabled) {
     return verdict(CommandVerdict::kDisabled, std::nullopt,
                    "commands are off (hil.yaml commands.enabled, hil-sim --accept-commands)");

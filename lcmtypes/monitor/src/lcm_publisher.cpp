@@ -1,5 +1,7 @@
 #include "hil/monitor/lcm_publisher.hpp"
 
+#include <time.h>
+
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -8,7 +10,6 @@
 #include <lcm/lcm-cpp.hpp>
 #include <stdexcept>
 #include <thread>
-#include <time.h>
 #include <vector>
 
 #include "hil/hil_can_frame_t.hpp"

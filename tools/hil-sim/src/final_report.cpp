@@ -55,9 +55,7 @@ void print_final_report(std::ostream& out, const rt::Snapshot& s, const rt::SimC
       << s.bus.reconnects << "\n";
   out << "  vehicle: speed over ground " << s.outputs.speed_over_ground_mps << " m/s, model time "
       << s.outputs.time_s << " s\n";
-  out << "  commands: "
-      << describe_commands(config.commands, monitor != nullptr)
-      << "\n";
+  out << "  commands: " << describe_commands(config.commands, monitor != nullptr) << "\n";
   if (monitor != nullptr) {
     const monitor::CommandRejections& by = monitor->commands_rejected_by;
     out << "    received " << monitor->commands_received << ", rejected "

@@ -176,8 +176,8 @@ int run(const Options& options) {
     std::cout << "hil-sim: " << options.config_file << ": configuration valid ("
               << config.inputs.size() << " inputs, " << config.outputs.size() << " outputs, DBC "
               << config.dbc_file.string() << ", vehicle " << model->name() << ")\n"
-              << "hil-sim: HIL_COMMAND " << hil::sim::describe_commands(config.commands, !options.no_lcm)
-              << "\n";
+              << "hil-sim: HIL_COMMAND "
+              << hil::sim::describe_commands(config.commands, !options.no_lcm) << "\n";
     return kExitOk;
   }
   hil::model::InitialCondition initial;

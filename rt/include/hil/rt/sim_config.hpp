@@ -128,9 +128,9 @@ struct LoopSettings {
 // HIL_COMMAND (the `commands:` key): off unless enabled; see docs/lcm.md.
 struct CommandSettings {
   bool enabled = false;
-  std::string url;                     // empty: the monitoring URL
-  std::filesystem::path key_file;      // resolved against the YAML's folder; empty: unsigned
-  double max_clock_offset_s = 5.0;     // signed commands: |sequence - CLOCK_REALTIME| limit
+  std::string url;                  // empty: the monitoring URL
+  std::filesystem::path key_file;   // resolved against the YAML's folder; empty: unsigned
+  double max_clock_offset_s = 5.0;  // signed commands: |sequence - CLOCK_REALTIME| limit
 };
 
 struct SimConfig {

@@ -12,8 +12,8 @@
 
 namespace hil::monitor {
 
-inline constexpr std::size_t kCommandTagBytes = 32;      // HMAC-SHA256
-inline constexpr std::size_t kMinCommandKeyBytes = 32;   // HMAC-SHA256's own strength
+inline constexpr std::size_t kCommandTagBytes = 32;       // HMAC-SHA256
+inline constexpr std::size_t kMinCommandKeyBytes = 32;    // HMAC-SHA256's own strength
 inline constexpr std::size_t kMaxCommandKeyBytes = 4096;  // a key, not a data file
 inline constexpr std::size_t kCanonicalCommandBytes = 46;
 
@@ -44,7 +44,7 @@ std::array<std::uint8_t, kCanonicalCommandBytes> canonical_command_bytes(
     const hil::hil_command_t& command);
 
 std::array<std::uint8_t, kCommandTagBytes> command_tag(const CommandKey& key,
-                                                      const hil::hil_command_t& command);
+                                                       const hil::hil_command_t& command);
 // Sets tag_length and tag.
 void sign_command(const CommandKey& key, hil::hil_command_t& command);
 // A tag of kCommandTagBytes equal to command_tag(), compared in constant time.

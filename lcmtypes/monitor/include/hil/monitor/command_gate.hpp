@@ -23,12 +23,12 @@ struct CommandPolicy {
 
 enum class CommandVerdict : std::uint8_t {
   kAccepted,
-  kDisabled,  // commands are off
-  kInvalid,   // not a hil_command_t, or its content is invalid
-  kUnsigned,  // no tag while a key is set
-  kBadTag,    // a tag of the wrong length or value
-  kReplayed,  // sequence not above the last signed one taken (or signed before the start)
-  kClock,     // sequence too far from this host's clock
+  kDisabled,   // commands are off
+  kInvalid,    // not a hil_command_t, or its content is invalid
+  kUnsigned,   // no tag while a key is set
+  kBadTag,     // a tag of the wrong length or value
+  kReplayed,   // sequence not above the last signed one taken (or signed before the start)
+  kClock,      // sequence too far from this host's clock
   kQueueFull,  // passed the gate, but the loop's queue was full (the publisher's verdict)
 };
 
@@ -36,9 +36,9 @@ const char* to_string(CommandVerdict verdict);
 
 struct CommandCheck {
   CommandVerdict verdict = CommandVerdict::kInvalid;
-  std::optional<rt::Command> command;  // set only when accepted
+  std::optional<rt::Command> command;    // set only when accepted
   std::optional<std::int64_t> sequence;  // as received, when decoded
-  std::string error;                   // why not accepted
+  std::string error;                     // why not accepted
 };
 
 class CommandGate {
