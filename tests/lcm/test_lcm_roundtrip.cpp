@@ -22,6 +22,7 @@
 #include "hil/hil_command_t.hpp"
 #include "hil/monitor/command_auth.hpp"
 #include "hil/monitor/lcm_publisher.hpp"
+#include "hil/rt/clock.hpp"
 #include "loopback_multicast.hpp"
 #include "subprocess.hpp"
 #include "test_snapshots.hpp"
@@ -316,11 +317,7 @@ void handle_until_received(LcmPublisher& publisher, std::uint64_t expected) {
   }
 }
 
-std::int64_t realtime_now_ns() {
-  timespec now{};
-  clock_gettime(CLOCK_REALTIME, &now);
-  return static_cast<std::int64_t>(now.tv_sec) * 1'000'000'000 + now.tv_nsec;
-}
+std::int64_t realtime_now_ns() { return hil::rt::MonotonicClock().wall_ns(); }
 
 TEST_F(LcmRoundTrip, CommandsReachTheCallbackAndInvalidOnesAreCounted) {
   const std::string url = url_for_port(7714);

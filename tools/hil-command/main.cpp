@@ -1,7 +1,5 @@
 // hil-command: sends one command to a running hil-sim over LCM (HIL_COMMAND),
 // signed with the shared key when one is given. See --help and docs/lcm.md.
-#include <time.h>
-
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -15,6 +13,7 @@
 #include "hil/monitor/channels.hpp"
 #include "hil/monitor/command_auth.hpp"
 #include "hil/monitor/command_message.hpp"
+#include "hil/rt/clock.hpp"
 
 namespace {
 
@@ -70,12 +69,6 @@ struct Options {
   std::int32_t delay_ticks = 0;
 };
 
-std::int64_t realtime_now_ns() {
-  timespec now{};
-  clock_gettime(CLOCK_REALTIME, &now);
-  return static_cast<std::int64_t>(now.tv_sec) * 1'000'000'000 + now.tv_nsec;
-}
-
 // The subcommands, in hil_command_t's order, each filling what its command carries.
 struct Subcommand {
   const char* name;
@@ -128,7 +121,7 @@ void add_subcommands(CLI::App& app, Options& o) {
 
 hil::hil_command_t make_message(std::int8_t command, const Options& o) {
   hil::hil_command_t message{};
-  message.sequence = o.sequence != 0 ? o.sequence : realtime_now_ns();
+  message.sequence = o.sequence != 0 ? o.sequence : hil::rt::MonotonicClock().wall_ns();
   message.command = command;
   message.value = command == hil::hil_command_t::RESET               ? o.speed_mps
                   : command == hil::hil_command_t::SET_ROAD_FRICTION ? o.friction

@@ -1,6 +1,5 @@
 #include "hil/monitor/lcm_publisher.hpp"
 
-#include <time.h>
 
 #include <cerrno>
 #include <chrono>
@@ -20,6 +19,7 @@
 #include "hil/monitor/command_message.hpp"
 #include "hil/monitor/state_message.hpp"
 #include "hil/monitor/stats_message.hpp"
+#include "hil/rt/clock.hpp"
 
 namespace hil::monitor {
 
@@ -65,11 +65,7 @@ PublishStatus encode_and_publish(lcm::LCM& lcm, std::vector<std::uint8_t>& buffe
   return status == 0 ? PublishStatus::kOk : PublishStatus::kSendError;
 }
 
-std::int64_t realtime_now_ns() {
-  timespec now{};
-  clock_gettime(CLOCK_REALTIME, &now);
-  return static_cast<std::int64_t>(now.tv_sec) * 1'000'000'000 + now.tv_nsec;
-}
+std::int64_t realtime_now_ns() { return rt::MonotonicClock().wall_ns(); }
 
 std::uint64_t& rejection_counter(CommandRejections& by, CommandVerdict why) {
   switch (why) {

@@ -11,7 +11,7 @@ class Clock {
   virtual std::int64_t now_ns() = 0;  // CLOCK_MONOTONIC (or its simulation)
   // Sleeps until the absolute monotonic time deadline_ns (returns at once if past).
   virtual void sleep_until(std::int64_t deadline_ns) = 0;
-  virtual std::int64_t wall_ns() = 0;  // CLOCK_REALTIME, for time stamps only
+  virtual std::int64_t wall_ns() = 0;  // CLOCK_REALTIME: time stamps, command sequences
 };
 
 // The real clocks: clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME), EINTR retried
