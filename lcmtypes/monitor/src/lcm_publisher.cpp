@@ -1,6 +1,5 @@
 #include "hil/monitor/lcm_publisher.hpp"
 
-
 #include <cerrno>
 #include <chrono>
 #include <cmath>
