@@ -126,6 +126,32 @@ TEST(StatsMessage, PercentilesHistogramAndCountersFromTheSnapshot) {
   EXPECT_EQ(decoded.latency_histogram_us, message.latency_histogram_us);
 }
 
+TEST(StatsMessage, CarriesTheCommandModeAndEveryRefusalCause) {
+  hil::monitor::MonitorCounters monitor;
+  monitor.commands_enabled = true;
+  monitor.commands_authenticated = true;
+  monitor.commands_received = 100;
+  monitor.commands_rejected = 1 + 2 + 3 + 4 + 5 + 6 + 7;
+  monitor.commands_rejected_by = {1, 2, 3, 4, 5, 6, 7};
+  hil::hil_stats_t message{};
+  hil::monitor::fill_stats_message(hil::rt::Snapshot{}, monitor, message);
+  EXPECT_EQ(message.commands_enabled, 1);
+  EXPECT_EQ(message.commands_authenticated, 1);
+  EXPECT_EQ(message.monitor_commands_received, 100);
+  EXPECT_EQ(message.monitor_commands_rejected, 28);
+  EXPECT_EQ(message.monitor_commands_rejected_disabled, 1);
+  EXPECT_EQ(message.monitor_commands_rejected_invalid, 2);
+  EXPECT_EQ(message.monitor_commands_rejected_unsigned, 3);
+  EXPECT_EQ(message.monitor_commands_rejected_bad_tag, 4);
+  EXPECT_EQ(message.monitor_commands_rejected_replayed, 5);
+  EXPECT_EQ(message.monitor_commands_rejected_clock, 6);
+  EXPECT_EQ(message.monitor_commands_rejected_queue_full, 7);
+  hil::hil_stats_t off{};
+  hil::monitor::fill_stats_message(hil::rt::Snapshot{}, {}, off);
+  EXPECT_EQ(off.commands_enabled, 0);  // the default
+  EXPECT_EQ(off.commands_authenticated, 0);
+}
+
 TEST(StatsMessage, HistogramBinsSaturateInsteadOfWrapping) {
   hil::rt::Snapshot snapshot;
   snapshot.loop.latency_histogram_us[5] = std::numeric_limits<std::uint32_t>::max();
