@@ -4,9 +4,12 @@
 // with the key and re-encoded, so that the checks behind the tag are reached (an
 // authentic command is never refused as unsigned or forged, and one that is fresh
 // and valid is accepted with exactly what to_command() makes of it).
+#include <sodium.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <vector>
 
 #include "hil/hil_command_t.hpp"
@@ -28,6 +31,16 @@ const hil::monitor::CommandKey& key() {
 
 void require(bool condition) {
   if (!condition) std::abort();
+}
+
+// The tag check done again with libsodium's one-shot API, not command_tag_valid():
+// an accepted forgery must not pass because the oracle shares the bug.
+bool tag_matches(const hil::hil_command_t& message) {
+  if (message.tag_length != 32 || message.tag.size() != 32) return false;
+  const auto bytes = hil::monitor::canonical_command_bytes(message);
+  std::uint8_t expected[crypto_auth_hmacsha256_BYTES];
+  crypto_auth_hmacsha256(expected, bytes.data(), bytes.size(), key().bytes().data());
+  return std::memcmp(expected, message.tag.data(), sizeof expected) == 0;
 }
 
 bool decode(const std::uint8_t* data, std::size_t size, hil::hil_command_t& message) {
@@ -56,7 +69,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (check.command) {
       hil::hil_command_t message;
       require(decode(data, size, message));
-      require(hil::monitor::command_tag_valid(key(), message));
+      require(tag_matches(message));
     }
     return 0;
   }
