@@ -63,7 +63,7 @@ TEST(FinalReport, VerdictReadsEveryCounterItJudges) {
   s.rx.out_of_range = 16;
   s.bus.rx_dropped_by_kernel = 17;
   std::ostringstream report;
-  print_final_report(report, s, config);
+  print_final_report(report, s, config, nullptr);
   const auto v = verdict_reading(report.str());
   ASSERT_FALSE(v.empty()) << report.str();
   EXPECT_EQ(v.at("periods"), "30001");

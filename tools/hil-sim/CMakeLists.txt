@@ -12,7 +12,7 @@ hil_warnings(hil_sim_notifier)
 # a library of their own so that tests/sim checks the format against that parser.
 add_library(hil_sim_report STATIC src/final_report.cpp)
 target_include_directories(hil_sim_report PUBLIC src)
-target_link_libraries(hil_sim_report PUBLIC hil_rt)
+target_link_libraries(hil_sim_report PUBLIC hil_rt hil_monitor)
 hil_warnings(hil_sim_report)
 
 add_executable(hil-sim src/main.cpp src/monitor.cpp)
