@@ -37,5 +37,6 @@ function(hil_benchmark)
   target_link_libraries(${B_NAME} PRIVATE ${B_LIBS} benchmark::benchmark)
   add_test(NAME ${B_NAME} COMMAND ${B_NAME} --benchmark_min_time=0.01
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(${B_NAME} PROPERTIES LABELS bench)
+  # state.SkipWithError() exits 0: the message is what fails the test.
+  set_tests_properties(${B_NAME} PROPERTIES LABELS bench FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
 endfunction()

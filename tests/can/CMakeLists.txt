@@ -18,6 +18,7 @@ hil_warnings(bench_can)
 target_link_libraries(bench_can PRIVATE hil_can hil_vcan_support benchmark::benchmark Threads::Threads)
 add_test(NAME bench_can COMMAND bench_can --benchmark_min_time=0.01)
 set_tests_properties(bench_can PROPERTIES LABELS vcan SKIP_RETURN_CODE 77
-                     ENVIRONMENT HIL_BENCH_CAN_FRAMES=20000)
+                     ENVIRONMENT HIL_BENCH_CAN_FRAMES=20000
+                     FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")  # SkipWithError exits 0
 hil_gtest(NAME test_vcan_no_alloc SOURCES test_vcan_no_alloc.cpp LIBS hil_can hil_vcan_support
           hil_test_counting LABELS vcan)

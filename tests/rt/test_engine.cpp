@@ -84,11 +84,13 @@ TEST(Engine, MessagesLeaveAtTheirCycleTimesAndStaggered) {
   std::set<std::uint64_t> first_ticks;
   for (const auto& [name, cycle] : cycle_ticks) {
     const std::vector<SeenFrame> frames = rig.frames_with_id(rig.id_of(name));
-    ASSERT_GE(frames.size(), 400 / cycle - 1) << name;
+    // Lock-step: no jitter, so every gap is exactly the cycle and the count follows from
+    // the first tick.
+    ASSERT_FALSE(frames.empty()) << name;
+    EXPECT_EQ(frames.size(), (400 - frames[0].tick + cycle - 1) / cycle) << name;
+    EXPECT_LT(frames[0].tick, cycle) << name;
     for (std::size_t i = 1; i < frames.size(); ++i) {
-      const std::uint64_t gap = frames[i].tick - frames[i - 1].tick;
-      EXPECT_GE(gap + 1, cycle) << name;
-      EXPECT_LE(gap, cycle + 1) << name;
+      EXPECT_EQ(frames[i].tick - frames[i - 1].tick, cycle) << name;
     }
     if (cycle > 1) first_ticks.insert(frames[0].tick);
   }
@@ -311,9 +313,14 @@ TEST(Engine, NoBurstOfFramesAfterAMiss) {
   EngineRig rig;
   rig.ticks(5);
   const std::size_t before = rig.seen.size();
-  rig.tick(50);  // 49 deadlines skipped: each message at most once in this tick
+  rig.tick(50);  // 49 deadlines skipped: each message due in them leaves once, in this tick
   std::map<std::uint32_t, int> per_id;
   for (std::size_t i = before; i < rig.seen.size(); ++i) ++per_id[rig.seen[i].frame.id];
+  // Every SIM message has a cycle of at most 20 ms, so each fell due in the 50 periods.
+  for (const char* name :
+       {"SIM_WheelSpeeds", "SIM_Imu1", "SIM_Imu2", "SIM_VehicleState", "SIM_Status"}) {
+    EXPECT_EQ(per_id[rig.id_of(name)], 1) << name;
+  }
   for (const auto& [id, count] : per_id) EXPECT_LE(count, 1) << std::hex << id;
 }
 
@@ -444,10 +451,15 @@ TEST(Engine, SensorDelayShiftsTheSignalByItsTicks) {
   rig.ticks(20);
   rig.model.out.imu_specific_force_mps2.x() = 3.0;  // a step sampled first in tick 20
   rig.ticks(30);
-  // SIM_Imu1 leaves in ticks 1, 11, 21, 31, ...: the step shows from tick 25 on, so in tick 31.
-  for (const SeenFrame& f : rig.frames_with_id(rig.id_of("SIM_Imu1"))) {
-    const double expected = f.tick >= 25 ? 3.0 : 1.0;
-    EXPECT_NEAR(rig.decode("SIM_Imu1", "Imu_AccelX", f.frame), expected, 0.0005) << f.tick;
+  // SIM_Imu1 leaves in ticks 1, 11, 21, 31, 41: the step shows from tick 25 on, so in
+  // ticks 31 and 41; tick 21, undelayed already 3.0, still shows 1.0.
+  const std::vector<SeenFrame> imu1 = rig.frames_with_id(rig.id_of("SIM_Imu1"));
+  ASSERT_EQ(imu1.size(), 5U);
+  for (std::size_t i = 0; i < imu1.size(); ++i) {
+    EXPECT_EQ(imu1[i].tick, 1 + 10 * i);
+    const double expected = imu1[i].tick >= 25 ? 3.0 : 1.0;
+    EXPECT_NEAR(rig.decode("SIM_Imu1", "Imu_AccelX", imu1[i].frame), expected, 0.0005)
+        << imu1[i].tick;
   }
 }
 

@@ -70,8 +70,9 @@ class CheckedTick final : public TickHandler {
               std::uint64_t tick_limit)
       : engine_(engine), model_(model), loop_(loop), tick_limit_(tick_limit) {}
   TickResult on_tick(const TickContext& context, const LoopStats& stats) override {
+    const std::int64_t entered_ns = clock_.now_ns();
     const TickResult result = engine_.on_tick(context, stats);
-    skipped_ += context.periods - 1;
+    check_deadline(context, entered_ns);
     // Model time after this tick's step against the monotonic time of the wake-up. The
     // last tick of a bounded run stands for the last deadline only (the loop clamps its
     // skip there), so a late final wake-up says nothing about the time lock.
@@ -92,7 +93,10 @@ class CheckedTick final : public TickHandler {
     stall_at_ = tick;
     stall_ns_ = ns;
   }
-  std::uint64_t skipped() const { return skipped_; }
+  std::uint64_t calls() const { return calls_; }
+  std::uint64_t deadlines_without_tick() const { return deadlines_without_tick_; }
+  std::uint64_t wrong_deadlines() const { return wrong_deadlines_; }
+  std::uint64_t last_tick() const { return last_tick_; }
   double worst_lag_s() const { return worst_lag_s_; }
   double worst_lead_s() const { return worst_lead_s_; }
 
@@ -100,8 +104,30 @@ class CheckedTick final : public TickHandler {
   Engine& engine_;
   const model::VehicleModel& model_;
   PeriodicLoop& loop_;
+  // Against the clock, not the loop's own counters: each tick stands for the latest
+  // deadline already past at its wake-up (none skipped that could still be met, none
+  // caught up late), and the deadlines between two ticks are the ones missed.
+  void check_deadline(const TickContext& context, std::int64_t entered_ns) {
+    const std::int64_t period = context.period_ns;
+    const std::int64_t deadline =
+        loop_.start_ns() + static_cast<std::int64_t>(context.tick + 1) * period;
+    const bool final_tick = context.tick + 1 == tick_limit_;  // clamped: may wake later
+    if (context.deadline_ns != deadline || entered_ns < deadline ||
+        (!final_tick && context.wake_ns >= deadline + period) ||
+        (calls_ > 0 && context.tick <= last_tick_)) {
+      ++wrong_deadlines_;
+    }
+    deadlines_without_tick_ += calls_ == 0 ? context.tick : context.tick - last_tick_ - 1;
+    last_tick_ = context.tick;
+    ++calls_;
+  }
+
+  MonotonicClock clock_;  // its own reading, not the loop's
   std::uint64_t tick_limit_;
-  std::uint64_t skipped_ = 0;
+  std::uint64_t calls_ = 0;
+  std::uint64_t deadlines_without_tick_ = 0;
+  std::uint64_t wrong_deadlines_ = 0;
+  std::uint64_t last_tick_ = 0;
   double worst_lag_s_ = 0.0;
   double worst_lead_s_ = 0.0;
   std::uint64_t stall_at_ = 0;
@@ -111,7 +137,10 @@ class CheckedTick final : public TickHandler {
 
 struct LoopRun {
   LoopStats stats;
-  std::uint64_t skipped = 0;
+  std::uint64_t calls = 0;
+  std::uint64_t deadlines_without_tick = 0;
+  std::uint64_t wrong_deadlines = 0;
+  std::uint64_t last_tick = 0;
   double worst_lag_s = 0.0;
   double worst_lead_s = 0.0;
   bool fifo = false;
@@ -142,12 +171,23 @@ LoopRun run_loop(std::uint64_t ticks, std::uint64_t stall_tick, long stall_ns) {
                       std::atomic<bool> stop{false};
                       loop.run(handler, stop, ticks);
                       run.stats = loop.stats();
-                      run.skipped = handler.skipped();
+                      run.calls = handler.calls();
+                      run.deadlines_without_tick = handler.deadlines_without_tick();
+                      run.wrong_deadlines = handler.wrong_deadlines();
+                      run.last_tick = handler.last_tick();
                       run.worst_lag_s = handler.worst_lag_s();
                       run.worst_lead_s = handler.worst_lead_s();
                       return run;
                     })
       .get();
+}
+
+// The loop's counters against what the handler saw of the clock.
+void expect_every_deadline_accounted_for(const LoopRun& run, std::uint64_t ticks) {
+  EXPECT_EQ(run.wrong_deadlines, 0U);
+  EXPECT_EQ(run.last_tick, ticks - 1);
+  EXPECT_EQ(run.stats.ticks, run.calls);
+  EXPECT_EQ(run.stats.missed_ticks, run.deadlines_without_tick);
 }
 
 void print(const char* name, const LatencySummary& s) {
@@ -176,8 +216,7 @@ TEST(LoopTiming, NextToCyclictestAtTheSamePriority) {
       static_cast<double>(ours.stats.compute_max_ns) / 1000.0, -ours.worst_lag_s * 1e6,
       ours.worst_lead_s * 1e6);
   // Robust here: every deadline accounted for, and the time lock.
-  EXPECT_EQ(ours.stats.ticks + ours.stats.missed_ticks, kTicks);
-  EXPECT_EQ(ours.skipped, ours.stats.missed_ticks);
+  expect_every_deadline_accounted_for(ours, kTicks);
   EXPECT_GT(ours.worst_lag_s, -1e-3);
   EXPECT_LE(ours.worst_lead_s, 1e-3 + 1e-9);
 }
@@ -189,8 +228,7 @@ TEST(LoopTiming, StallIsSkippedCountedAndSimulatedTimeStaysLocked) {
               static_cast<unsigned long long>(run.stats.missed_ticks), -run.worst_lag_s * 1e6,
               run.worst_lead_s * 1e6);
   EXPECT_GE(run.stats.missed_ticks, 34U);
-  EXPECT_EQ(run.skipped, run.stats.missed_ticks);
-  EXPECT_EQ(run.stats.ticks + run.stats.missed_ticks, kStallTicks);
+  expect_every_deadline_accounted_for(run, kStallTicks);
   EXPECT_GT(run.worst_lag_s, -1e-3);
   EXPECT_LE(run.worst_lead_s, 1e-3 + 1e-9);
 }
