@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "engine_rig.hpp"
+#include "hil/model/vehicle_factory.hpp"
 
 namespace hil::rt::test {
 namespace {
@@ -46,6 +47,22 @@ struct ChildGuard {
   }
 };
 
+constexpr double kTorquePerWheelNm = 250.0;
+
+// Wheel speed RL after drive_s of the test's torque per wheel from the configured start,
+// with the model hil-sim runs, stepped offline at the loop period.
+double rear_left_speed_kmh(const SimConfig& config, double drive_s) {
+  std::unique_ptr<model::VehicleModel> model = model::load_vehicle_model(config.vehicle_file);
+  model->reset(model::InitialCondition{config.initial_speed_mps, 0.0});
+  model->set_road_friction(config.road_friction);
+  model::VehicleInputs inputs;
+  inputs.drive_torque_Nm.fill(kTorquePerWheelNm);
+  const double dt_s = static_cast<double>(config.loop.period_ns) * 1e-9;
+  const auto steps = static_cast<long>(std::llround(drive_s / dt_s));
+  for (long i = 0; i < steps; ++i) model->step(inputs, dt_s);
+  return model->outputs().wheel[model::kRearLeft].speed_mps * 3.6;
+}
+
 TEST(HilSimOnVcan, CommandedTorqueAcceleratesTheVehicleInTheWheelSpeedFrames) {
   ASSERT_EQ(std::system("ip link show vcan0 >/dev/null 2>&1 || "
                         "(ip link add dev vcan0 type vcan && ip link set vcan0 up)"),
@@ -53,13 +70,20 @@ TEST(HilSimOnVcan, CommandedTorqueAcceleratesTheVehicleInTheWheelSpeedFrames) {
       << "no vcan0 and cannot create it: run under tests/vm/run-in-vm";
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "hil_rt_vcan";
   std::filesystem::create_directories(dir);
-  // The default configuration with absolute paths; a longer torque timeout rides
-  // out the scheduling hiccups of an emulated guest.
+  // The default configuration with absolute paths, and the torque timeout made explicit:
+  // the default 3 cycle times plus an allowance for an emulated guest, where canplayer
+  // can be descheduled for tens of milliseconds between two frames.
   std::string yaml = read_file(source_dir() / "config" / "hil.yaml");
   const std::string config_dir = (source_dir() / "config").string();
   yaml.replace(yaml.find("dbc: hil.dbc"), 12, "dbc: " + config_dir + "/hil.dbc");
   yaml.replace(yaml.find("vehicle: vehicles/"), 18, "vehicle: " + config_dir + "/vehicles/");
-  yaml.replace(yaml.find("# timeout_ms: 30"), 16, "timeout_ms: 200");
+  const dbc::Database dbc_file = dbc::parse_file(source_dir() / "config" / "hil.dbc");
+  const double cycle_ms = *dbc_file.find("ECU_TorqueCmd")->cycle_time_ms;
+  constexpr double kGuestAllowanceMs = 100.0;
+  const double timeout_ms = 3.0 * cycle_ms + kGuestAllowanceMs;
+  const std::size_t timeout_key = yaml.find("# timeout_ms:");
+  yaml.replace(timeout_key, yaml.find('\n', timeout_key) - timeout_key,
+               "timeout_ms: " + std::to_string(timeout_ms));
   const std::filesystem::path config_file = dir / "hil.yaml";
   std::ofstream(config_file) << yaml;
   const SimConfig config = load_sim_config(config_file);
@@ -92,7 +116,7 @@ TEST(HilSimOnVcan, CommandedTorqueAcceleratesTheVehicleInTheWheelSpeedFrames) {
   const dbc::Database database = dbc::parse_file(config.dbc_file);
   EcuMessage torque(*database.find("ECU_TorqueCmd"), config.inputs[0].e2e);
   for (const char* wheel : {"TorqueCmd_FL", "TorqueCmd_FR", "TorqueCmd_RL", "TorqueCmd_RR"}) {
-    torque.set(wheel, 250.0);
+    torque.set(wheel, kTorquePerWheelNm);
   }
   // 3 s of commands every 10 ms, replayed by canplayer in real time (one process:
   // a cansend per frame is far too slow inside an emulated guest).
@@ -105,7 +129,10 @@ TEST(HilSimOnVcan, CommandedTorqueAcceleratesTheVehicleInTheWheelSpeedFrames) {
       log << stamp << " vcan0 100#" << hex(torque.frame()) << "\n";
     }
   }
+  const auto play_start = std::chrono::steady_clock::now();
   ASSERT_EQ(std::system(("canplayer -I " + commands.string() + " vcan0=vcan0").c_str()), 0);
+  const double play_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - play_start).count();
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   kill(sim, SIGINT);
   int sim_status = -1;
@@ -138,11 +165,22 @@ TEST(HilSimOnVcan, CommandedTorqueAcceleratesTheVehicleInTheWheelSpeedFrames) {
   // message at most once per executed tick), so only a loose lower bound.
   ASSERT_GT(speeds_kmh.size(), 50U) << sim_text;
   EXPECT_LT(speeds_kmh.front(), 0.5);
-  // 1000 Nm at the wheels for the 3 s of commands: about 2 m/s^2 for a 1.5 t car,
-  // so well beyond 5 km/h (20 km/h on time; the margin is for an emulated guest).
+  // Simulated time is locked to the monotonic clock, so the torque acts from the first
+  // frame until the timeout after the last: at least the 2.99 s the frames span (if it
+  // never timed out in between), at most canplayer's measured run plus the timeout and
+  // a period for the ramp. The same model, driven offline, gives the speeds these
+  // reach; 2 % for the model's longer steps after missed deadlines and the signal's
+  // resolution (0.05 km/h).
   const double top_kmh = *std::max_element(speeds_kmh.begin(), speeds_kmh.end());
-  EXPECT_GT(top_kmh, 5.0) << sim_text;
+  const double low_kmh = 0.98 * rear_left_speed_kmh(config, 2.99);
+  const double high_kmh = 1.02 * rear_left_speed_kmh(config, play_s + timeout_ms * 1e-3 + 0.001);
+  std::cout << "top wheel speed RL " << top_kmh << " km/h, expected " << low_kmh << " to "
+            << high_kmh << " km/h (canplayer ran " << play_s << " s)\n";
+  EXPECT_GE(top_kmh, low_kmh) << sim_text;
+  EXPECT_LE(top_kmh, high_kmh) << sim_text;
   EXPECT_NE(sim_text.find("rejected: 0 "), std::string::npos) << sim_text;
+  // Into timeout once, after the last frame: never in between.
+  EXPECT_NE(sim_text.find("timeouts: 1;"), std::string::npos) << sim_text;
   std::cout << "wheel speed RL every 50th frame (km/h):";
   for (std::size_t i = 0; i < speeds_kmh.size(); i += 50) std::cout << " " << speeds_kmh[i];
   std::cout << "\n"
