@@ -2,6 +2,7 @@
 # loop timing against cyclictest (label timing), fuzz targets (label fuzz, HIL_FUZZ=ON).
 if(HIL_FUZZ)
   add_custom_target(fuzz)  # fuzz targets add themselves: add_dependencies(fuzz <target>)
+  include(${PROJECT_SOURCE_DIR}/cmake/HilFuzz.cmake)
 endif()
 foreach(dir support model tire sevendof dbc can rt lcm ecu systemd)
   add_subdirectory(${dir})

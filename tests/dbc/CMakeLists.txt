@@ -24,6 +24,12 @@ if(TARGET hil-dbc)
   add_test(NAME hil_dbc_decode_bad_lines_exit_3
     COMMAND sh -c "printf '100#C0\\nnot a frame\\n' | \"$1\" decode \"$2/codec_cases.dbc\"; test $? -eq 3"
             sh $<TARGET_FILE:hil-dbc> ${HIL_DBC_DATA})
+  # Found by fuzz_candump_line: a two-digit (FD) length with "remote" read as an FD remote frame.
+  add_test(NAME hil_dbc_decode_fd_remote_exit_3
+    COMMAND sh -c "printf 'vcan0  100   [08]  remote\\n' | \"$1\" decode \"$2/codec_cases.dbc\" 2>&1; echo \"exit $?\""
+            sh $<TARGET_FILE:hil-dbc> ${HIL_DBC_DATA})
+  set_tests_properties(hil_dbc_decode_fd_remote_exit_3 PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "CAN FD has no remote frames.*exit 3\n$")
   add_test(NAME hil_dbc_encode_torque
     COMMAND $<TARGET_FILE:hil-dbc> encode ${PROJECT_SOURCE_DIR}/config/hil.dbc ECU_TorqueCmd
             TorqueCmd_FL=100 TorqueCmd_FR=-0.25)
@@ -57,35 +63,21 @@ if(TARGET hil-dbc AND HIL_SYSTEM_PYTHON3)
   set_tests_properties(dbc_canmatrix_oracle PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 endif()
 
-# libFuzzer targets (clang, HIL_FUZZ=ON): the DBC library is compiled once more
-# with coverage instrumentation; each target runs for a bounded time from the
-# committed seeds, writing what it finds into the build tree, not the sources.
+# libFuzzer targets (clang, HIL_FUZZ=ON; cmake/HilFuzz.cmake): the DBC library is
+# compiled once more with coverage instrumentation.
 if(HIL_FUZZ)
-  set(HIL_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
-  get_target_property(HIL_DBC_SOURCES hil_dbc SOURCES)
-  get_target_property(HIL_DBC_SOURCE_DIR hil_dbc SOURCE_DIR)
-  list(TRANSFORM HIL_DBC_SOURCES PREPEND ${HIL_DBC_SOURCE_DIR}/)
-  add_library(hil_dbc_fuzzing STATIC ${HIL_DBC_SOURCES})
-  target_include_directories(hil_dbc_fuzzing PUBLIC ${HIL_DBC_SOURCE_DIR}/include)
-  target_compile_options(hil_dbc_fuzzing PUBLIC -fsanitize=fuzzer-no-link,address,undefined
-                                                -fno-sanitize-recover=all)
-  hil_warnings(hil_dbc_fuzzing)
-  set(HIL_FUZZ_SECONDS 30 CACHE STRING "Run time of each fuzz test in ctest")
+  hil_fuzzing_copy(NAME hil_dbc_fuzzing LIBS hil_dbc)
   foreach(name parser decode)
-    add_executable(fuzz_dbc_${name} fuzz/fuzz_${name}.cpp)
-    hil_warnings(fuzz_dbc_${name})
-    target_compile_options(fuzz_dbc_${name} PRIVATE ${HIL_FUZZ_FLAGS})
-    target_link_options(fuzz_dbc_${name} PRIVATE ${HIL_FUZZ_FLAGS})
-    target_link_libraries(fuzz_dbc_${name} PRIVATE hil_dbc_fuzzing)
+    hil_fuzz_target(NAME fuzz_dbc_${name} SOURCES fuzz/fuzz_${name}.cpp LIBS hil_dbc_fuzzing
+                    SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}_seeds MAX_LEN 16384)
     target_compile_definitions(fuzz_dbc_${name} PRIVATE ${HIL_DBC_TEST_DEFS})
-    add_dependencies(fuzz fuzz_dbc_${name})
-    set(corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${name}_corpus)
-    add_test(NAME fuzz_dbc_${name}
-      COMMAND sh -c "mkdir -p \"$2\" && exec \"$1\" -max_total_time=$4 -max_len=16384 -timeout=10 -rss_limit_mb=2048 \"$2\" \"$3\""
-              sh $<TARGET_FILE:fuzz_dbc_${name}> ${corpus}
-              ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}_seeds ${HIL_FUZZ_SECONDS})
-    set_tests_properties(fuzz_dbc_${name} PROPERTIES LABELS fuzz)
   endforeach()
+  # hil-dbc's candump line parser: the lines of any log a user hands it.
+  hil_fuzz_target(NAME fuzz_candump_line
+                  SOURCES fuzz/fuzz_candump_line.cpp ${PROJECT_SOURCE_DIR}/tools/hil-dbc/candump_line.cpp
+                  SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/candump_seeds MAX_LEN 512)
+  target_include_directories(fuzz_candump_line PRIVATE ${PROJECT_SOURCE_DIR}/tools/hil-dbc
+                                                       ${PROJECT_SOURCE_DIR}/can/include)
 endif()
 
 hil_benchmark(NAME bench_dbc SOURCES bench_dbc.cpp LIBS hil_dbc)

@@ -8,3 +8,18 @@ add_dependencies(test_rt_vcan hil-sim)
 hil_gtest(NAME test_rt_timing SOURCES test_loop_timing.cpp LIBS hil_rt LABELS timing)
 hil_benchmark(NAME bench_loop SOURCES bench_loop.cpp LIBS hil_rt)
 set_tests_properties(bench_loop PROPERTIES ENVIRONMENT "HIL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+
+# libFuzzer targets (clang, HIL_FUZZ=ON; cmake/HilFuzz.cmake) for what reaches the
+# engine from outside: hil.yaml, and the ECU's frames with hil.yaml's E2E profiles.
+if(HIL_FUZZ)
+  hil_fuzzing_copy(NAME hil_rt_fuzzing LIBS hil_rt hil_can
+                   LINK_DEPS hil_dbc_fuzzing Eigen3::Eigen yaml-cpp Threads::Threads)
+  target_include_directories(hil_rt_fuzzing PUBLIC ${PROJECT_SOURCE_DIR}/model/include)
+  foreach(name sim_config engine_rx)
+    hil_fuzz_target(NAME fuzz_${name} SOURCES fuzz/fuzz_${name}.cpp LIBS hil_rt_fuzzing
+                    SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}_seeds MAX_LEN 16384)
+    target_compile_definitions(fuzz_${name} PRIVATE
+      HIL_DEFAULT_YAML="${PROJECT_SOURCE_DIR}/config/hil.yaml"
+      HIL_DEFAULT_DBC="${PROJECT_SOURCE_DIR}/config/hil.dbc")
+  endforeach()
+endif()

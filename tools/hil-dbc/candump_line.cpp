@@ -130,6 +130,11 @@ std::optional<LogFrame> parse_candump_line(std::string_view line, std::string& e
   // candump prints FD lengths with two digits ([08], [12]).
   out.frame.fd = len > 8 || len_digits.size() == 2;
   if (tokens.size() > t + 3 && tokens[t + 3] == "remote") {
+    if (out.frame.fd) {
+      error = "a remote frame with a CAN FD length '" + std::string(len_token) +
+              "': CAN FD has no remote frames";
+      return std::nullopt;
+    }
     out.frame.rtr = true;
     out.frame.len = static_cast<std::uint8_t>(len);
     return out;

@@ -1,7 +1,8 @@
 // libFuzzer target: a frame for a message of the test databases. Byte 0 picks
-// the message, byte 1 the received length, the rest is payload. Decode, the E2E
-// check and re-encoding must stay within bounds, and every signal decoded from a
-// full-length frame must re-encode to the same raw bits unless it saturates.
+// the message, byte 1 the received length, the rest is payload. Decode and
+// re-encoding must stay within bounds, and every signal decoded from a full-length
+// frame must re-encode to the same raw bits unless it saturates. (E2E checks are
+// fuzzed in the engine, with the profiles hil.yaml configures: fuzz_engine_rx.)
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -10,14 +11,12 @@
 #include <vector>
 
 #include "hil/dbc/codec.hpp"
-#include "hil/dbc/e2e.hpp"
 
 namespace {
 
 struct Target {
   std::vector<hil::dbc::Database> databases;
   std::vector<hil::dbc::MessageCodec> codecs;
-  std::vector<hil::dbc::E2eReceiver> receivers;  // hil.dbc messages with CRC + counter
 };
 
 Target& target() {
@@ -29,20 +28,6 @@ Target& target() {
         hil::dbc::parse_file(std::string(HIL_DBC_TEST_DATA) + "/codec_cases.dbc"));
     for (const auto& db : out.databases) {
       for (const auto& m : db.messages) out.codecs.emplace_back(m);
-    }
-    for (const auto& codec : out.codecs) {
-      const auto& m = codec.message();
-      for (const auto& s : m.signals) {
-        if (s.name.ends_with("_CRC")) {
-          hil::dbc::E2eConfig config;
-          config.checksum_signal = s.name;
-          config.algorithm = hil::dbc::ChecksumAlgorithm::kCrc8SaeJ1850;
-          for (const auto& c : m.signals) {
-            if (c.name.ends_with("_Counter")) config.counter_signal = c.name;
-          }
-          out.receivers.emplace_back(codec, config);
-        }
-      }
     }
     return out;
   }();
@@ -61,7 +46,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<std::uint8_t> valid(codec.signal_count());
   const auto result = codec.decode(frame, phys, valid);
   if (result.decoded + result.missing > codec.signal_count()) std::abort();
-  for (auto& rx : t.receivers) (void)rx.check(frame);
 
   const auto& m = codec.message();
   if (frame.size() != m.length) return 0;
