@@ -28,14 +28,18 @@ function(hil_fuzzing_copy)
   hil_warnings(${F_NAME})
 endfunction()
 
-# hil_fuzz_target(NAME fuzz_x SOURCES a.cpp LIBS ... SEEDS dir [MAX_LEN n]): the target,
-# part of `fuzz`, and a ctest (label fuzz) that runs it for HIL_FUZZ_SECONDS from the
-# committed seeds, writing what it finds into the build tree, not the sources.
-# scripts/fuzz runs the same targets for longer.
+# hil_fuzz_target(NAME fuzz_x SOURCES a.cpp LIBS ... SEEDS dir [MAX_LEN n] [SECONDS s]):
+# the target, part of `fuzz`, and a ctest (label fuzz) that runs it for SECONDS
+# (default HIL_FUZZ_SECONDS) from the committed seeds, writing what it finds into
+# NAME_corpus in the build tree, not the sources. libFuzzer flags in the environment
+# variable HIL_FUZZ_ARGS come last and so win: scripts/fuzz runs the same tests longer.
 function(hil_fuzz_target)
-  cmake_parse_arguments(F "" "NAME;SEEDS;MAX_LEN" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(F "" "NAME;SEEDS;MAX_LEN;SECONDS" "SOURCES;LIBS" ${ARGN})
   if(NOT F_MAX_LEN)
     set(F_MAX_LEN 4096)
+  endif()
+  if(NOT F_SECONDS)
+    set(F_SECONDS ${HIL_FUZZ_SECONDS})
   endif()
   add_executable(${F_NAME} ${F_SOURCES})
   hil_warnings(${F_NAME})
@@ -45,7 +49,7 @@ function(hil_fuzz_target)
   add_dependencies(fuzz ${F_NAME})
   set(corpus ${CMAKE_CURRENT_BINARY_DIR}/${F_NAME}_corpus)
   add_test(NAME ${F_NAME}
-    COMMAND sh -c "mkdir -p \"$2\" && exec \"$1\" -max_total_time=$4 -max_len=$5 -timeout=10 -rss_limit_mb=2048 \"$2\" \"$3\""
-            sh $<TARGET_FILE:${F_NAME}> ${corpus} ${F_SEEDS} ${HIL_FUZZ_SECONDS} ${F_MAX_LEN})
+    COMMAND sh -c "mkdir -p \"$2\" && exec \"$1\" -max_total_time=$4 -max_len=$5 -timeout=10 -rss_limit_mb=2048 $HIL_FUZZ_ARGS \"$2\" \"$3\""
+            sh $<TARGET_FILE:${F_NAME}> ${corpus} ${F_SEEDS} ${F_SECONDS} ${F_MAX_LEN})
   set_tests_properties(${F_NAME} PROPERTIES LABELS fuzz)
 endfunction()

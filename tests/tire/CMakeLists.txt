@@ -15,20 +15,14 @@ add_dependencies(test_hil_tire_cli hil-tire)
 
 # Fuzzing the .tir reader (clang, HIL_FUZZ=ON). The reader and the model are compiled
 # into the target so that libFuzzer's coverage sees them; the sample files seed the
-# corpus (copied: libFuzzer writes new inputs into it).
+# corpus.
 if(HIL_FUZZ)
-  add_executable(fuzz_tir_file fuzz_tir_file.cpp ${PROJECT_SOURCE_DIR}/model/src/tir_file.cpp
-                               ${PROJECT_SOURCE_DIR}/model/src/pac2002.cpp)
+  hil_fuzz_target(NAME fuzz_tir_file
+                  SOURCES fuzz_tir_file.cpp ${PROJECT_SOURCE_DIR}/model/src/tir_file.cpp
+                          ${PROJECT_SOURCE_DIR}/model/src/pac2002.cpp
+                  SEEDS ${CMAKE_CURRENT_BINARY_DIR}/fuzz_tir_seeds MAX_LEN 20000 SECONDS 60)
   target_include_directories(fuzz_tir_file PRIVATE ${PROJECT_SOURCE_DIR}/model/include)
-  target_compile_options(fuzz_tir_file PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(fuzz_tir_file PRIVATE -fsanitize=fuzzer,address,undefined)
-  hil_warnings(fuzz_tir_file)
-  add_dependencies(fuzz fuzz_tir_file)
   file(GLOB HIL_TIR_SEEDS ${PROJECT_SOURCE_DIR}/tests/data/tires/*.tir
        ${PROJECT_SOURCE_DIR}/config/tires/*.tir)
-  file(COPY ${HIL_TIR_SEEDS} DESTINATION ${CMAKE_CURRENT_BINARY_DIR}/fuzz_tir_corpus)
-  add_test(NAME fuzz_tir_file
-           COMMAND fuzz_tir_file -max_total_time=60 -rss_limit_mb=2048 -max_len=20000
-                   ${CMAKE_CURRENT_BINARY_DIR}/fuzz_tir_corpus)
-  set_tests_properties(fuzz_tir_file PROPERTIES LABELS fuzz)
+  file(COPY ${HIL_TIR_SEEDS} DESTINATION ${CMAKE_CURRENT_BINARY_DIR}/fuzz_tir_seeds)
 endif()
