@@ -23,3 +23,6 @@ if(HIL_FUZZ)
       HIL_DEFAULT_DBC="${PROJECT_SOURCE_DIR}/config/hil.dbc")
   endforeach()
 endif()
+# The loop and a monitor on two threads; with the hand-off tests also built under
+# ThreadSanitizer (HIL_SANITIZE=thread, scripts/test).
+hil_gtest(NAME test_rt_threads SOURCES test_loop_threads.cpp LIBS hil_rt)
