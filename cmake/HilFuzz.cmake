@@ -4,28 +4,13 @@
 set(HIL_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
 set(HIL_FUZZ_SECONDS 30 CACHE STRING "Run time of each fuzz test in ctest")
 
-# hil_fuzzing_copy(NAME copy LIBS lib...): a static library of the libraries' sources,
-# their include directories and LINK_DEPS, instrumented for libFuzzer.
+# hil_fuzzing_copy(NAME copy LIBS lib... LINK_DEPS ...): hil_library_copy, instrumented
+# for libFuzzer.
 function(hil_fuzzing_copy)
   cmake_parse_arguments(F "" "NAME" "LIBS;LINK_DEPS" ${ARGN})
-  set(sources)
-  set(includes)
-  foreach(lib ${F_LIBS})
-    get_target_property(lib_sources ${lib} SOURCES)
-    get_target_property(lib_dir ${lib} SOURCE_DIR)
-    foreach(source ${lib_sources})
-      cmake_path(ABSOLUTE_PATH source BASE_DIRECTORY ${lib_dir})
-      list(APPEND sources ${source})
-    endforeach()
-    get_target_property(lib_includes ${lib} INCLUDE_DIRECTORIES)
-    list(APPEND includes ${lib_includes})
-  endforeach()
-  add_library(${F_NAME} STATIC ${sources})
-  target_include_directories(${F_NAME} PUBLIC ${includes})
-  target_link_libraries(${F_NAME} PUBLIC ${F_LINK_DEPS})
+  hil_library_copy(NAME ${F_NAME} LIBS ${F_LIBS} LINK_DEPS ${F_LINK_DEPS})
   target_compile_options(${F_NAME} PUBLIC -fsanitize=fuzzer-no-link,address,undefined
                                           -fno-sanitize-recover=all)
-  hil_warnings(${F_NAME})
 endfunction()
 
 # hil_fuzz_target(NAME fuzz_x SOURCES a.cpp LIBS ... SEEDS dir [MAX_LEN n] [SECONDS s]):

@@ -40,3 +40,26 @@ function(hil_benchmark)
   # state.SkipWithError() exits 0: the message is what fails the test.
   set_tests_properties(${B_NAME} PROPERTIES LABELS bench FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
 endfunction()
+
+# hil_library_copy(NAME copy LIBS lib... LINK_DEPS ...): one static library of the
+# libraries' sources and include directories, linking LINK_DEPS instead of their
+# dependencies (for builds that need the code compiled differently, or less of it).
+function(hil_library_copy)
+  cmake_parse_arguments(F "" "NAME" "LIBS;LINK_DEPS" ${ARGN})
+  set(sources)
+  set(includes)
+  foreach(lib ${F_LIBS})
+    get_target_property(lib_sources ${lib} SOURCES)
+    get_target_property(lib_dir ${lib} SOURCE_DIR)
+    foreach(source ${lib_sources})
+      cmake_path(ABSOLUTE_PATH source BASE_DIRECTORY ${lib_dir})
+      list(APPEND sources ${source})
+    endforeach()
+    get_target_property(lib_includes ${lib} INCLUDE_DIRECTORIES)
+    list(APPEND includes ${lib_includes})
+  endforeach()
+  add_library(${F_NAME} STATIC ${sources})
+  target_include_directories(${F_NAME} PUBLIC ${includes})
+  target_link_libraries(${F_NAME} PUBLIC ${F_LINK_DEPS})
+  hil_warnings(${F_NAME})
+endfunction()

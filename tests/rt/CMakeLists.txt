@@ -1,5 +1,14 @@
+# Under ThreadSanitizer (build-tsan) the tests of what crosses threads link only the rt,
+# can and dbc code: they need none of the model's, which is most of that build.
+set(HIL_RT_FOR_THREAD_TESTS hil_rt)
+if(HIL_SANITIZE MATCHES "thread")
+  hil_library_copy(NAME hil_rt_without_model LIBS hil_rt hil_can hil_dbc
+                   LINK_DEPS Eigen3::Eigen yaml-cpp Threads::Threads)
+  target_include_directories(hil_rt_without_model PUBLIC ${PROJECT_SOURCE_DIR}/model/include)
+  set(HIL_RT_FOR_THREAD_TESTS hil_rt_without_model)
+endif()
 hil_gtest(NAME test_rt_loop SOURCES test_periodic_loop.cpp test_handoff.cpp test_latency_summary.cpp
-          LIBS hil_rt)
+          LIBS ${HIL_RT_FOR_THREAD_TESTS})
 hil_gtest(NAME test_rt_engine SOURCES test_engine.cpp test_signal_map.cpp LIBS hil_rt)
 hil_gtest(NAME test_rt_no_alloc SOURCES test_no_alloc.cpp LIBS hil_rt hil_test_counting)
 hil_gtest(NAME test_rt_vcan SOURCES test_vcan_hil_sim.cpp LIBS hil_rt LABELS vcan)
@@ -25,4 +34,4 @@ if(HIL_FUZZ)
 endif()
 # The loop and a monitor on two threads; with the hand-off tests also built under
 # ThreadSanitizer (HIL_SANITIZE=thread, scripts/test).
-hil_gtest(NAME test_rt_threads SOURCES test_loop_threads.cpp LIBS hil_rt)
+hil_gtest(NAME test_rt_threads SOURCES test_loop_threads.cpp LIBS ${HIL_RT_FOR_THREAD_TESTS})
