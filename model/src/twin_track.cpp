@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hil/model/mirrored_tire.hpp"
 #include "twin_track_dynamics.hpp"
 
 namespace hil::model {
@@ -64,14 +65,16 @@ struct TwinTrackModel::Impl {
   Impl(const TwinTrackParams& p, std::shared_ptr<const TireModel> front,
        std::shared_ptr<const TireModel> rear)
       : params(p),
-        front_tire(std::move(front)),
-        rear_tire(std::move(rear)),
-        dynamics(params, {front_tire.get(), front_tire.get(), rear_tire.get(), rear_tire.get()}),
+        // Each tire as its file describes it on its own side, mirrored on the other
+        // (MF-Tyre's TYRESIDE), so that the car is symmetric.
+        tires{mount_on_side(front, TireSide::kLeft), mount_on_side(front, TireSide::kRight),
+              mount_on_side(rear, TireSide::kLeft), mount_on_side(rear, TireSide::kRight)},
+        dynamics(params, {tires[kFrontLeft].get(), tires[kFrontRight].get(),
+                          tires[kRearLeft].get(), tires[kRearRight].get()}),
         powertrain(params.powertrain) {}
 
   TwinTrackParams params;
-  std::shared_ptr<const TireModel> front_tire;
-  std::shared_ptr<const TireModel> rear_tire;
+  std::array<std::shared_ptr<const TireModel>, kWheelCount> tires;
   detail::TwinTrackDynamics dynamics;
   Powertrain powertrain;
   PerWheel steer_applied_rad{};
@@ -135,9 +138,6 @@ void TwinTrackModel::Impl::substep(const VehicleInputs& in, double h, double wei
       }
     }
   }
-  PerWheel omega{};
-  for (std::size_t i = 0; i < kWheelCount; ++i) omega[i] = x[detail::kWheelOmega + int(i)];
-  step_inputs.drive_torque_Nm = powertrain.update(in.drive_torque_Nm, omega, h);
   step_inputs.brake_torque_Nm = in.brake_torque_Nm;
   step_inputs.road_friction = road_friction;
 
@@ -193,6 +193,7 @@ void TwinTrackModel::Impl::update_outputs(bool at_state) {
   const PerWheel& drive = powertrain.applied_Nm();
   for (std::size_t i = 0; i < kWheelCount; ++i) {
     o.wheel[i] = step_average.wheel[i];
+    o.wheel[i].lifted = o.wheel[i].Fz_N <= 0.0;
     o.wheel[i].omega_radps = state.wheel_omega_radps[static_cast<Eigen::Index>(i)];
     o.wheel[i].speed_mps = o.wheel[i].omega_radps * params.wheel_radius_m;
     o.wheel[i].drive_torque_Nm = drive[i];
@@ -269,6 +270,11 @@ StepStatus TwinTrackModel::step(const VehicleInputs& inputs, double dt_s) {
   const double substeps = std::ceil(dt_s / m.params.max_substep_s * (1.0 - 1e-12));
   const double h = dt_s / substeps;
   m.step_average = Evaluation{};
+  // The powertrain's limits act once per loop period, as an inverter taking one torque
+  // command per frame: the torque ramp must not depend on the integrator's sub-steps.
+  PerWheel omega{};
+  for (std::size_t i = 0; i < kWheelCount; ++i) omega[i] = m.x[detail::kWheelOmega + int(i)];
+  m.step_inputs.drive_torque_Nm = m.powertrain.update(inputs.drive_torque_Nm, omega, dt_s);
   for (int k = 0; k < static_cast<int>(substeps); ++k) m.substep(inputs, h, 1.0 / substeps);
   if (!m.x.allFinite() || std::cos(m.x[detail::kEuler + 1]) < 1e-2) {
     m.x = saved_x;
@@ -317,7 +323,7 @@ std::uint64_t TwinTrackModel::rejected_steps() const { return impl_->rejected; }
 const TwinTrackParams& TwinTrackModel::params() const { return impl_->params; }
 
 const TireModel& TwinTrackModel::tire(std::size_t wheel) const {
-  return wheel < 2 ? *impl_->front_tire : *impl_->rear_tire;
+  return *impl_->tires.at(wheel);
 }
 
 const TwinTrackState& TwinTrackModel::state() const { return impl_->state; }

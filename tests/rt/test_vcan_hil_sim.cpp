@@ -71,7 +71,7 @@ TEST(HilSimOnVcan, CommandedTorqueAcceleratesTheVehicleInTheWheelSpeedFrames) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "hil_rt_vcan";
   std::filesystem::create_directories(dir);
   // The default configuration with absolute paths, and the torque timeout made explicit:
-  // the default 3 cycle times plus an allowance for an emulated guest, where canplayer
+  // the default 3.5 cycle times plus an allowance for an emulated guest, where canplayer
   // can be descheduled for tens of milliseconds between two frames.
   std::string yaml = read_file(source_dir() / "config" / "hil.yaml");
   const std::string config_dir = (source_dir() / "config").string();
@@ -80,7 +80,7 @@ TEST(HilSimOnVcan, CommandedTorqueAcceleratesTheVehicleInTheWheelSpeedFrames) {
   const dbc::Database dbc_file = dbc::parse_file(source_dir() / "config" / "hil.dbc");
   const double cycle_ms = *dbc_file.find("ECU_TorqueCmd")->cycle_time_ms;
   constexpr double kGuestAllowanceMs = 100.0;
-  const double timeout_ms = 3.0 * cycle_ms + kGuestAllowanceMs;
+  const double timeout_ms = 3.5 * cycle_ms + kGuestAllowanceMs;
   const std::size_t timeout_key = yaml.find("# timeout_ms:");
   yaml.replace(timeout_key, yaml.find('\n', timeout_key) - timeout_key,
                "timeout_ms: " + std::to_string(timeout_ms));

@@ -60,6 +60,7 @@ void fill_stats_message(const rt::Snapshot& snapshot, const MonitorCounters& mon
   message.latency_p999_ns = latency_percentile_ns(histogram, 0.999, loop.latency_max_ns);
   message.compute_last_ns = loop.compute_last_ns;
   message.compute_max_ns = loop.compute_max_ns;
+  message.compute_over_half_period = static_cast<std::int64_t>(loop.compute_over_half_period);
   message.latency_bin_count = static_cast<std::int32_t>(histogram.size());
   message.latency_histogram_us.resize(histogram.size());
   std::transform(histogram.begin(), histogram.end(), message.latency_histogram_us.begin(), as_i32);
@@ -77,6 +78,8 @@ void fill_stats_message(const rt::Snapshot& snapshot, const MonitorCounters& mon
   message.send_failed = as_i64(rx.send_failed);
   message.fault_dropped = as_i64(rx.fault_dropped);
   message.saturated_out = as_i64(rx.saturated_out);
+  message.saturated_diagnostics = as_i64(rx.saturated_diagnostics);
+  message.sync_held = as_i64(rx.sync_held);
   message.timeouts = as_i64(rx.timeouts);
   message.inputs_timed_out = static_cast<std::int32_t>(rx.inputs_timed_out);
 
@@ -109,6 +112,16 @@ void fill_stats_message(const rt::Snapshot& snapshot, const MonitorCounters& mon
   message.monitor_publish_errors = as_i64(monitor.publish_errors);
   message.monitor_commands_received = as_i64(monitor.commands_received);
   message.monitor_commands_rejected = as_i64(monitor.commands_rejected);
+  message.commands_enabled = monitor.commands_enabled ? 1 : 0;
+  message.commands_authenticated = monitor.commands_authenticated ? 1 : 0;
+  const CommandRejections& by = monitor.commands_rejected_by;
+  message.monitor_commands_rejected_disabled = as_i64(by.disabled);
+  message.monitor_commands_rejected_invalid = as_i64(by.invalid);
+  message.monitor_commands_rejected_unsigned = as_i64(by.unsigned_commands);
+  message.monitor_commands_rejected_bad_tag = as_i64(by.bad_tag);
+  message.monitor_commands_rejected_replayed = as_i64(by.replayed);
+  message.monitor_commands_rejected_clock = as_i64(by.clock);
+  message.monitor_commands_rejected_queue_full = as_i64(by.queue_full);
 }
 
 }  // namespace hil::monitor

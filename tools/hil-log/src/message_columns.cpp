@@ -149,6 +149,7 @@ std::unique_ptr<MessageColumns> stats_columns() {
   t->add("latency_p999_ns", &M::latency_p999_ns);
   t->add("compute_last_ns", &M::compute_last_ns);
   t->add("compute_max_ns", &M::compute_max_ns);
+  t->add("compute_over_half_period", &M::compute_over_half_period);
   t->add("frames_in", &M::frames_in);
   t->add("frames_out", &M::frames_out);
   t->add("rejected_unknown_id", &M::rejected_unknown_id);
@@ -161,6 +162,8 @@ std::unique_ptr<MessageColumns> stats_columns() {
   t->add("send_failed", &M::send_failed);
   t->add("fault_dropped", &M::fault_dropped);
   t->add("saturated_out", &M::saturated_out);
+  t->add("saturated_diagnostics", &M::saturated_diagnostics);
+  t->add("sync_held", &M::sync_held);
   t->add("timeouts", &M::timeouts);
   t->add("inputs_timed_out", &M::inputs_timed_out);
   t->add("bus_state", &M::bus_state);
@@ -189,6 +192,15 @@ std::unique_ptr<MessageColumns> stats_columns() {
   t->add("monitor_publish_errors", &M::monitor_publish_errors);
   t->add("monitor_commands_received", &M::monitor_commands_received);
   t->add("monitor_commands_rejected", &M::monitor_commands_rejected);
+  t->add("commands_enabled", &M::commands_enabled);
+  t->add("commands_authenticated", &M::commands_authenticated);
+  t->add("monitor_commands_rejected_disabled", &M::monitor_commands_rejected_disabled);
+  t->add("monitor_commands_rejected_invalid", &M::monitor_commands_rejected_invalid);
+  t->add("monitor_commands_rejected_unsigned", &M::monitor_commands_rejected_unsigned);
+  t->add("monitor_commands_rejected_bad_tag", &M::monitor_commands_rejected_bad_tag);
+  t->add("monitor_commands_rejected_replayed", &M::monitor_commands_rejected_replayed);
+  t->add("monitor_commands_rejected_clock", &M::monitor_commands_rejected_clock);
+  t->add("monitor_commands_rejected_queue_full", &M::monitor_commands_rejected_queue_full);
   return t;
 }
 

@@ -7,7 +7,20 @@
 
 namespace hil::sim {
 
-void print_final_report(std::ostream& out, const rt::Snapshot& s, const rt::SimConfig& config) {
+std::string describe_commands(const rt::CommandSettings& commands, bool lcm) {
+  if (!lcm) return "off (--no-lcm)";
+  if (!commands.enabled) {
+    return "off (enable with commands.enabled in hil.yaml or --accept-commands)";
+  }
+  return "on, " +
+         (commands.key_file.empty()
+              ? std::string("UNSIGNED (anyone who reaches the group may command)")
+              : "signed only (HMAC-SHA256, key " + commands.key_file.string() + ")") +
+         ", on " + commands.url;
+}
+
+void print_final_report(std::ostream& out, const rt::Snapshot& s, const rt::SimConfig& config,
+                        const monitor::MonitorCounters* monitor) {
   const rt::LatencySummary latency = rt::summarize_latency(s.loop);
   const rt::RxStats& rx = s.rx;
   out << std::fixed << std::setprecision(3);
@@ -19,13 +32,13 @@ void print_final_report(std::ostream& out, const rt::Snapshot& s, const rt::SimC
   out << "  wake-up latency: p50 " << latency.p50_us << " us, p99 " << latency.p99_us
       << " us, p99.9 " << latency.p999_us << " us, max " << latency.max_us << " us\n";
   out << "  compute per tick: max " << static_cast<double>(s.loop.compute_max_ns) / 1000.0
-      << " us\n";
+      << " us, " << s.loop.compute_over_half_period << " ticks at half a period or more\n";
   out << "  frames: in " << rx.frames_in << ", out " << rx.frames_out << ", send failed "
       << rx.send_failed << ", withheld by fault injection " << rx.fault_dropped << "\n";
   out << "  rejected: " << rx.rejected() << " (unknown id " << rx.unknown_id << ", wrong length "
       << rx.wrong_length << ", checksum " << rx.checksum_errors << ", counter " << rx.counter_errors
       << ", non-finite " << rx.non_finite << ", out of range " << rx.out_of_range << "); ignored "
-      << rx.ignored << "\n";
+      << rx.ignored << "; held while synchronising " << rx.sync_held << "\n";
   out << "  timeouts: " << rx.timeouts << "; in timeout now:";
   bool any = false;
   for (std::size_t i = 0; i < config.inputs.size(); ++i) {
@@ -35,14 +48,22 @@ void print_final_report(std::ostream& out, const rt::Snapshot& s, const rt::SimC
     }
   }
   out << (any ? "\n" : " none\n");
-  out << "  saturated outputs: " << rx.saturated_out << ", model rejected steps "
-      << s.model_rejected_steps << "\n";
+  out << "  saturated outputs: " << rx.saturated_out << " (diagnostics " << rx.saturated_diagnostics
+      << "), model rejected steps " << s.model_rejected_steps << "\n";
   out << "  bus: " << can::to_string(s.bus_state) << ", rx dropped by kernel "
       << s.bus.rx_dropped_by_kernel << ", tx dropped " << s.bus.tx_dropped << ", reconnects "
       << s.bus.reconnects << "\n";
   out << "  vehicle: speed over ground " << s.outputs.speed_over_ground_mps << " m/s, model time "
       << s.outputs.time_s << " s\n";
-  out << "  commands: applied " << s.commands_applied << ", rejected " << s.commands_rejected
+  out << "  commands: " << describe_commands(config.commands, monitor != nullptr) << "\n";
+  if (monitor != nullptr) {
+    const monitor::CommandRejections& by = monitor->commands_rejected_by;
+    out << "    received " << monitor->commands_received << ", rejected "
+        << monitor->commands_rejected << " (disabled " << by.disabled << ", invalid " << by.invalid
+        << ", unsigned " << by.unsigned_commands << ", bad tag " << by.bad_tag << ", replayed "
+        << by.replayed << ", clock " << by.clock << ", queue full " << by.queue_full << ")\n";
+  }
+  out << "    by the loop: applied " << s.commands_applied << ", rejected " << s.commands_rejected
       << "\n";
 }
 
