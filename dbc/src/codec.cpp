@@ -205,13 +205,19 @@ std::uint64_t to_raw(const Plan& p, double phys, bool& saturated) noexcept {
 MessageCodec::MessageCodec(const Message& message) : message_(&message) {
   const auto& signals = message.signals;
   plans_.resize(signals.size());
+  bool multiplexed = false;
+  bool overlapping = false;
+  std::bitset<detail::kMaxPayloadBits> used_bits;
   for (std::size_t i = 0; i < signals.size(); ++i) {
     const Signal& s = signals[i];
     Plan& p = plans_[i];
-    // parse_file/parse_string have checked the layout; a hand-built Message
-    // with a signal outside the 64-byte space gets a signal that never decodes.
-    const auto layout = detail::bit_layout(s.start_bit, s.length, s.byte_order);
+    // A signal reaching past the frame (the parser warned about it) never
+    // decodes and is never written.
+    auto layout = detail::bit_layout(s.start_bit, s.length, s.byte_order);
+    if (layout && layout->end_byte > message.length) layout.reset();
     if (layout) {
+      overlapping = overlapping || (used_bits & layout->bits).any();
+      used_bits |= layout->bits;
       p.steps = layout->steps;
       p.step_count = layout->step_count;
       p.end_byte = layout->end_byte;
@@ -251,7 +257,7 @@ MessageCodec::MessageCodec(const Message& message) : message_(&message) {
       }
     }
     if (s.mux.is_multiplexed) {
-      multiplexed_ = true;
+      multiplexed = true;
       for (std::size_t j = 0; j < signals.size(); ++j) {
         if (j != i && signals[j].name == s.mux.multiplexor)
           p.mux_parent = static_cast<std::int32_t>(j);
@@ -275,6 +281,9 @@ MessageCodec::MessageCodec(const Message& message) : message_(&message) {
       ++depth[i];
     }
   }
+  // Without multiplexing no signal's presence depends on bytes already written,
+  // and without shared bits OR merges what insert() would write.
+  gather_first_word_ = !multiplexed && !overlapping && message.length >= 8;
   encode_order_.resize(plans_.size());
   for (std::size_t i = 0; i < plans_.size(); ++i) encode_order_[i] = static_cast<std::uint32_t>(i);
   std::stable_sort(encode_order_.begin(), encode_order_.end(),
@@ -359,9 +368,8 @@ EncodeResult MessageCodec::encode(std::span<const double> phys,
     return result;
   }
   std::fill_n(data.data(), length, std::uint8_t{0});
-  // Without multiplexing no signal's presence depends on bytes already written,
-  // so the signals of the first 8 bytes are gathered in registers and stored once.
-  const bool gather = !multiplexed_ && length >= 8;
+  // The signals of the first 8 bytes are gathered in registers and stored once.
+  const bool gather = gather_first_word_;
   std::uint64_t gathered_le = 0;
   std::uint64_t gathered_be = 0;
   for (const std::uint32_t i : encode_order_) {
@@ -386,7 +394,7 @@ EncodeResult MessageCodec::encode(std::span<const double> phys,
     }
   }
   if (gather) {
-    // Signals do not overlap (checked by the parser) and the bytes start at 0: OR merges.
+    // The bytes start at 0 and no two signals share a bit: OR merges.
     const std::uint64_t w = load_word(data.data(), false);
     store_word(data.data(), w | gathered_le | __builtin_bswap64(gathered_be), false);
   }

@@ -66,6 +66,9 @@ struct PendingMuxValues {
 
 struct ParseState {
   std::string file_name;
+  bool strict = false;  // ParseOptions::strict
+  // DBC ids of VECTOR__INDEPENDENT_SIG_MSG: statements naming them are dropped silently.
+  std::vector<std::uint32_t> independent_ids;
   // Parallel to Database::messages / Message::signals: where each was written.
   std::vector<Position> message_at;
   std::vector<Position> message_length_at;

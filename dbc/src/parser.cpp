@@ -1,5 +1,7 @@
 // Statement parser of the DBC format: one function per keyword. Statements that
 // refer to messages by id are collected in ParseState and applied afterwards.
+#include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -19,9 +21,31 @@ using detail::ObjectRef;
 using detail::Position;
 using detail::Scanner;
 
-// The pseudo message under which Vector tools keep signals not mapped to any frame.
-constexpr std::uint32_t kIndependentSignalsId = 0xC0000000u;
+// The pseudo message under which Vector tools keep signals not mapped to any
+// frame. Its id varies between tools (0xC0000000, 0x40000000), its name does not.
+constexpr std::string_view kIndependentSignalsName = "VECTOR__INDEPENDENT_SIG_MSG";
 constexpr std::uint32_t kExtendedFlag = 0x80000000u;
+
+// Statements the codec does not need: recognised and skipped up to their ';'.
+constexpr std::array<std::string_view, 19> kSkippedKeywords = {
+    "BA_DEF_REL_", "BA_REL_",     "BA_DEF_DEF_REL_", "SIG_GROUP_",       "EV_",
+    "ENVVAR_DATA_", "SGTYPE_",    "SGTYPE_VAL_",     "BA_DEF_SGTYPE_",   "BA_SGTYPE_",
+    "SIG_TYPE_REF_", "CAT_DEF_",  "CAT_",            "FILTER",           "EV_DATA_",
+    "SIGTYPE_VALTYPE_", "BU_SG_REL_", "BU_EV_REL_",  "BU_BO_REL_"};
+constexpr std::array<std::string_view, 15> kParsedKeywords = {
+    "VERSION", "NS_",  "BS_",     "BU_",         "BO_",          "SG_",       "CM_",        "BA_DEF_",
+    "BA_DEF_DEF_", "BA_", "VAL_", "VAL_TABLE_", "SIG_VALTYPE_", "BO_TX_BU_", "SG_MUL_VAL_"};
+
+bool is_skipped_keyword(std::string_view word) {
+  return std::find(kSkippedKeywords.begin(), kSkippedKeywords.end(), word) !=
+         kSkippedKeywords.end();
+}
+
+// A word that starts a statement: what ends a node list or a statement whose ';' is missing.
+bool is_known_keyword(std::string_view word) {
+  return is_skipped_keyword(word) ||
+         std::find(kParsedKeywords.begin(), kParsedKeywords.end(), word) != kParsedKeywords.end();
+}
 
 bool is_keyword_like(std::string_view word) {
   for (const char c : word) {
@@ -35,8 +59,10 @@ bool is_keyword_like(std::string_view word) {
 
 class Parser {
  public:
-  Parser(std::string_view text, std::string_view file_name) : s_(text, file_name) {
+  Parser(std::string_view text, std::string_view file_name, const ParseOptions& options)
+      : s_(text, file_name) {
     state_.file_name = std::string(file_name);
+    state_.strict = options.strict;
   }
 
   Database run() {
@@ -88,12 +114,7 @@ class Parser {
       transmitters();
     } else if (kw == "SG_MUL_VAL_") {
       mux_values();
-    } else if (kw == "BA_DEF_REL_" || kw == "BA_REL_" || kw == "BA_DEF_DEF_REL_" ||
-               kw == "SIG_GROUP_" || kw == "EV_" || kw == "ENVVAR_DATA_" || kw == "SGTYPE_" ||
-               kw == "SGTYPE_VAL_" || kw == "BA_DEF_SGTYPE_" || kw == "BA_SGTYPE_" ||
-               kw == "SIG_TYPE_REF_" || kw == "CAT_DEF_" || kw == "CAT_" || kw == "FILTER" ||
-               kw == "EV_DATA_" || kw == "SIGTYPE_VALTYPE_" || kw == "BU_SG_REL_" ||
-               kw == "BU_EV_REL_" || kw == "BU_BO_REL_") {
+    } else if (is_skipped_keyword(kw)) {
       s_.skip_statement();  // understood, not needed by the codec
     } else if (is_keyword_like(kw)) {
       warn(at, "unknown keyword '" + std::string(kw) + "' skipped up to the next ';'");
@@ -118,26 +139,30 @@ class Parser {
     }
   }
 
+  // BU_: names, on its line or continued over the following ones, up to the next keyword.
   void nodes() {
     s_.accept(':');
-    while (!s_.at_line_end()) {
+    while (true) {
       if (s_.accept(',')) continue;
+      const std::string_view next = s_.peek_word();
+      if (next.empty() || is_known_keyword(next)) return;
       db_.nodes.emplace_back(s_.name());
     }
   }
 
   void message(Position at) {
-    const std::uint64_t raw_id = s_.unsigned_integer("a message id");
-    if (raw_id > 0xFFFFFFFFu) s_.fail_at(at, "expected a message id below 2^32");
-    const auto id = static_cast<std::uint32_t>(raw_id);
+    s_.skip_space();
+    const Position id_at = s_.position();
+    const std::uint32_t id = message_id();
     const std::string_view name = s_.name();
     s_.expect(':');
     s_.skip_space();
     const Position length_at = s_.position();
     const std::uint64_t length = s_.unsigned_integer("a message length in bytes");
     const std::string_view transmitter = s_.optional_name();
-    if (id == kIndependentSignalsId) {
+    if (name == kIndependentSignalsName) {
       in_independent_ = true;  // its SG_ lines belong to no frame
+      state_.independent_ids.push_back(id);
       return;
     }
     in_independent_ = false;
@@ -153,11 +178,11 @@ class Parser {
     m.extended = (id & kExtendedFlag) != 0;
     m.id = id & ~kExtendedFlag;
     if (m.id > 0x1FFFFFFFu) {
-      s_.fail_at(at, "expected a 29-bit identifier (with bit 31 as extended flag), found " +
-                         std::to_string(id));
+      s_.fail_at(id_at, "expected a 29-bit identifier (with bit 31 as extended flag), found " +
+                            std::to_string(id));
     }
     if (!m.extended && m.id > 0x7FFu) {
-      warn(at, "message " + std::string(name) + ": id " + std::to_string(m.id) +
+      warn(id_at, "message " + std::string(name) + ": id " + std::to_string(m.id) +
                    " exceeds 11 bits without the extended flag (bit 31); taken as extended");
       m.extended = true;
     }
@@ -167,7 +192,7 @@ class Parser {
     if (transmitter != "Vector__XXX") m.transmitter = transmitter;
     m.line = at.line;
     db_.messages.push_back(std::move(m));
-    state_.message_at.push_back(at);
+    state_.message_at.push_back(id_at);
     state_.message_length_at.push_back(length_at);
     state_.signal_start_at.emplace_back();
   }
@@ -265,11 +290,20 @@ class Parser {
   }
 
   // The object part of CM_ and BA_: [BU_ name | BO_ id | SG_ id name | EV_ name].
-  ObjectRef object_ref() {
+  // Tolerated in a CM_ (whose text follows): a bare id, taken as BO_ id, and
+  // SG_ id without a signal name (the comment is dropped: nullopt).
+  std::optional<ObjectRef> object_ref(std::string_view keyword) {
     ObjectRef ref;
     s_.skip_space();
     ref.at = s_.position();
-    if (s_.peek_name("BU_")) {
+    const bool comment = keyword == "CM_";
+    if (comment && std::isdigit(static_cast<unsigned char>(s_.peek())) != 0) {
+      ref.kind = ObjectKind::kMessage;
+      ref.message_id = message_id();
+      warn(ref.at, "CM_ " + std::to_string(ref.message_id) +
+                       " without BO_: taken as the comment of message " +
+                       std::to_string(ref.message_id));
+    } else if (s_.peek_name("BU_")) {
       s_.name();
       ref.kind = ObjectKind::kNode;
       ref.name = s_.name();
@@ -281,6 +315,12 @@ class Parser {
       s_.name();
       ref.kind = ObjectKind::kSignal;
       ref.message_id = message_id();
+      s_.skip_space();
+      if (comment && s_.peek() == '"') {
+        warn(ref.at, "CM_ SG_ " + std::to_string(ref.message_id) +
+                         " without a signal name: comment ignored");
+        return std::nullopt;
+      }
       ref.name = s_.name();
     } else if (s_.peek_name("EV_")) {
       s_.name();
@@ -298,18 +338,36 @@ class Parser {
     return static_cast<std::uint32_t>(id);
   }
 
-  void end_statement() {
-    // Tolerated: a missing ';' at the end of a line.
-    if (s_.at_line_end()) return;
+  void warn_missing_semicolon(Position at, std::string_view keyword) {
+    warn(at, "missing ';' at the end of " + std::string(keyword) + " (taken as ended)");
+  }
+
+  // Tolerated with a warning: a missing ';' at the end of a line.
+  void end_statement(std::string_view keyword) {
+    const Position after = s_.position();
+    if (s_.at_line_end()) {
+      warn_missing_semicolon(after, keyword);
+      return;
+    }
     if (!s_.accept(';')) s_.fail("';'");
   }
 
+  // For a statement with a list: true at its ';' (consumed), or, tolerated with
+  // a warning at the end of the last item, where the next statement or the end
+  // of the file follows without one.
+  bool list_ended(std::string_view keyword) {
+    const Position after = s_.position();
+    if (s_.accept(';')) return true;
+    if (!s_.at_end() && !is_known_keyword(s_.peek_word())) return false;
+    warn_missing_semicolon(after, keyword);
+    return true;
+  }
+
   void comment() {
-    detail::PendingComment c;
-    c.object = object_ref();
-    c.text = s_.string();
-    end_statement();
-    state_.comments.push_back(std::move(c));
+    auto object = object_ref("CM_");
+    std::string text = s_.string();
+    end_statement("CM_");
+    if (object) state_.comments.push_back({std::move(*object), std::move(text)});
   }
 
   void attribute_definition() {
@@ -331,14 +389,14 @@ class Parser {
       if (!s_.accept(';')) {
         s_.number("a minimum");
         s_.number("a maximum");
-        end_statement();
+        end_statement("BA_DEF_");
       }
     } else if (type == "STRING") {
       def.type = AttributeType::kString;
-      end_statement();
+      end_statement("BA_DEF_");
     } else if (type == "ENUM") {
       def.type = AttributeType::kEnum;
-      while (!s_.accept(';')) {
+      while (!list_ended("BA_DEF_")) {
         if (s_.accept(',')) continue;
         def.enum_values.push_back(s_.string());
       }
@@ -359,7 +417,7 @@ class Parser {
   void attribute_default() {
     const std::string name = s_.string();
     auto value = attribute_value();
-    end_statement();
+    end_statement("BA_DEF_DEF_");
     auto& def = state_.attribute_definitions[name];
     if (auto* d = std::get_if<double>(&value)) {
       def.default_value = *d;
@@ -371,16 +429,15 @@ class Parser {
   void attribute() {
     detail::PendingAttribute a;
     a.name = s_.string();
-    a.object = object_ref();
+    a.object = *object_ref("BA_");
     a.value = attribute_value();
-    end_statement();
+    end_statement("BA_");
     state_.attributes.push_back(std::move(a));
   }
 
-  std::vector<ValueDescription> value_descriptions() {
+  std::vector<ValueDescription> value_descriptions(std::string_view keyword) {
     std::vector<ValueDescription> out;
-    while (!s_.accept(';')) {
-      if (s_.at_end()) s_.fail("';'");
+    while (!list_ended(keyword)) {
       ValueDescription v;
       s_.skip_space();
       const Position at = s_.position();
@@ -406,13 +463,13 @@ class Parser {
     v.object.kind = ObjectKind::kSignal;
     v.object.message_id = message_id();
     v.object.name = s_.name();
-    v.values = value_descriptions();
+    v.values = value_descriptions("VAL_");
     state_.values.push_back(std::move(v));
   }
 
   void value_table() {
     const std::string name(s_.name());
-    db_.value_tables[name] = value_descriptions();
+    db_.value_tables[name] = value_descriptions("VAL_TABLE_");
   }
 
   void value_type() {
@@ -428,7 +485,7 @@ class Parser {
     t.type = s_.unsigned_integer("a value type (0 integer, 1 float, 2 double)");
     if (t.type > 2)
       s_.fail_at(type_at, "expected a value type 0, 1 or 2, found " + std::to_string(t.type));
-    end_statement();
+    end_statement("SIG_VALTYPE_");
     state_.value_types.push_back(std::move(t));
   }
 
@@ -439,8 +496,7 @@ class Parser {
     t.object.kind = ObjectKind::kMessage;
     t.object.message_id = message_id();
     s_.accept(':');
-    while (!s_.accept(';')) {
-      if (s_.at_end()) s_.fail("';'");
+    while (!list_ended("BO_TX_BU_")) {
       if (s_.accept(',')) continue;
       t.nodes.emplace_back(s_.name());
     }
@@ -455,8 +511,7 @@ class Parser {
     m.object.message_id = message_id();
     m.object.name = s_.name();
     m.multiplexor = s_.name();
-    while (!s_.accept(';')) {
-      if (s_.at_end()) s_.fail("';'");
+    while (!list_ended("SG_MUL_VAL_")) {
       if (s_.accept(',')) continue;
       MuxRange r;
       r.low = s_.unsigned_integer("a multiplexor value");
@@ -479,16 +534,17 @@ class Parser {
 
 }  // namespace
 
-Database parse_string(std::string_view text, std::string_view file_name) {
+Database parse_string(std::string_view text, std::string_view file_name,
+                      const ParseOptions& options) {
   if (text.size() > kMaxFileBytes) {
     throw ParseError(std::string(file_name), 1, 1,
                      "expected a DBC file of at most " + std::to_string(kMaxFileBytes >> 20) +
                          " MB, found " + std::to_string(text.size() >> 20) + " MB");
   }
-  return Parser(text, file_name).run();
+  return Parser(text, file_name, options).run();
 }
 
-Database parse_file(const std::filesystem::path& path) {
+Database parse_file(const std::filesystem::path& path, const ParseOptions& options) {
   const std::string name = path.string();
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ParseError(name, 0, 0, "cannot open file");
@@ -508,7 +564,7 @@ Database parse_file(const std::filesystem::path& path) {
     text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
   if (in.bad()) throw ParseError(name, 0, 0, "read error");
-  return parse_string(text, name);
+  return parse_string(text, name, options);
 }
 
 }  // namespace hil::dbc

@@ -76,7 +76,8 @@ class Resolver {
   Message* message(const ObjectRef& ref, std::string_view what) {
     const auto it = by_id_.find(ref.message_id);
     if (it == by_id_.end()) {
-      if (ref.message_id != 0xC0000000u) {
+      const auto& independent = st_.independent_ids;
+      if (std::find(independent.begin(), independent.end(), ref.message_id) == independent.end()) {
         warn(ref.at, std::string(what) + " for unknown message " + std::to_string(ref.message_id) +
                          " ignored");
       }
@@ -325,19 +326,32 @@ class Resolver {
     return true;
   }
 
+  // Strict: an error; else a warning, and the file loads.
+  void complain(Position at, const std::string& error, const std::string& warning) {
+    if (st_.strict) fail(at, error);
+    warn(at, warning);
+  }
+
   void check_layout(std::size_t mi) {
     const Message& m = db_.messages[mi];
     const auto& at = st_.signal_start_at[mi];
+    // A signal past the frame is never decoded (the codec finds the same), so it overlaps nothing.
     std::vector<std::bitset<kMaxPayloadBits>> bits(m.signals.size());
     std::vector<std::vector<Condition>> conds(m.signals.size());
     for (std::size_t i = 0; i < m.signals.size(); ++i) {
       const Signal& s = m.signals[i];
       const auto layout = bit_layout(s.start_bit, s.length, s.byte_order);
       if (!layout || layout->end_byte > m.length) {
-        fail(at[i], "expected signal " + quote(s.name) + " to lie within the " +
-                        std::to_string(m.length) + "-byte frame of message " + quote(m.name) +
-                        ", found it reaching byte " +
-                        (layout ? std::to_string(layout->end_byte - 1) : std::string("> 63")));
+        const std::string reach =
+            layout ? "byte " + std::to_string(layout->end_byte - 1) : "outside bytes 0..63";
+        complain(at[i],
+                 "expected signal " + quote(s.name) + " to lie within the " +
+                     std::to_string(m.length) + "-byte frame of message " + quote(m.name) +
+                     ", found it reaching " + reach,
+                 "signal " + quote(s.name) + " reaches " + reach + ", past the " +
+                     std::to_string(m.length) + "-byte frame of message " + quote(m.name) +
+                     ": never decoded nor encoded");
+        continue;
       }
       bits[i] = layout->bits;
       conds[i] = conditions(m, s);
@@ -348,10 +362,14 @@ class Resolver {
         if (shared.none() || !can_coexist(conds[i], conds[j])) continue;
         std::size_t first = 0;
         while (!shared.test(first)) ++first;
-        fail(at[j], "expected signal " + quote(m.signals[j].name) + " not to overlap signal " +
-                        quote(m.signals[i].name) + " (line " + std::to_string(m.signals[i].line) +
-                        ") in message " + quote(m.name) + ", found both using bit " +
-                        std::to_string(first));
+        const std::string other = quote(m.signals[i].name) + " (line " +
+                                  std::to_string(m.signals[i].line) + ") in message " +
+                                  quote(m.name);
+        complain(at[j],
+                 "expected signal " + quote(m.signals[j].name) + " not to overlap signal " + other +
+                     ", found both using bit " + std::to_string(first),
+                 "signal " + quote(m.signals[j].name) + " overlaps signal " + other + " at bit " +
+                     std::to_string(first) + ": both are decoded");
       }
     }
   }

@@ -74,6 +74,13 @@ bool Scanner::peek_name(std::string_view name_text) {
   return end >= text_.size() || !is_name_char(text_[end]);
 }
 
+std::string_view Scanner::peek_word() {
+  skip_space();
+  std::size_t end = pos_;
+  while (end < text_.size() && is_name_char(text_[end])) ++end;
+  return text_.substr(pos_, end - pos_);
+}
+
 std::string_view Scanner::name() {
   skip_space();
   const std::size_t begin = pos_;

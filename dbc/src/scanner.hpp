@@ -36,6 +36,7 @@ class Scanner {
   bool accept(char c);                    // skips space, consumes c if it is next
   void expect(char c);                    // skips space, consumes c or throws
   bool peek_name(std::string_view name);  // next name equals name (not consumed)
+  std::string_view peek_word();           // the name that follows (not consumed), or empty
   std::string_view name();                // [A-Za-z0-9_]+
   std::string_view optional_name();       // empty if no name follows on this line
   std::string string();                   // "...", with \" and \\ escapes, may span lines

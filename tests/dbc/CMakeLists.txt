@@ -6,7 +6,7 @@ set(HIL_DBC_TEST_DEFS
 
 hil_gtest(NAME test_dbc
   SOURCES test_parser.cpp test_parser_errors.cpp test_codec.cpp test_codec_roundtrip.cpp
-          test_e2e.cpp test_large_input.cpp
+          test_e2e.cpp test_large_input.cpp test_real_world.cpp
   LIBS hil_dbc)
 target_compile_definitions(test_dbc PRIVATE ${HIL_DBC_TEST_DEFS})
 
@@ -40,8 +40,38 @@ if(TARGET hil-dbc)
     "bad_byte_order.dbc:2:14: expected byte order 0 \\(Motorola\\) or 1 \\(Intel\\), found '3'")
   add_test(NAME hil_dbc_help COMMAND $<TARGET_FILE:hil-dbc> --help)
   set_tests_properties(hil_dbc_help PROPERTIES PASS_REGULAR_EXPRESSION "EXIT STATUS")
+  # Real-world layouts; expected outputs written by hand from the files.
+  set(HIL_DBC_REAL ${HIL_DBC_DATA}/real_world)
+  add_test(NAME hil_dbc_dump_warnings
+    COMMAND sh -c "cd \"$2\" && \"$1\" dump --warnings sloppy_statements.dbc | diff -u sloppy_statements.warnings -"
+            sh $<TARGET_FILE:hil-dbc> ${HIL_DBC_REAL})
+  add_test(NAME hil_dbc_strict_overlap_exit_1
+    COMMAND sh -c "\"$1\" dump --strict \"$2/overlapping_signals.dbc\" 2>&1; test $? -eq 1"
+            sh $<TARGET_FILE:hil-dbc> ${HIL_DBC_REAL})
+  set_tests_properties(hil_dbc_strict_overlap_exit_1 PROPERTIES PASS_REGULAR_EXPRESSION
+    "overlapping_signals.dbc:7:14: expected signal 'Speed' not to overlap signal 'SpeedRaw'")
+  add_test(NAME hil_dbc_decode_wide_integers
+    COMMAND sh -c "\"$1\" decode \"$2/wide_integers.dbc\" \"$2/wide_integers.log\" | diff -u \"$2/wide_integers.decoded\" -"
+            sh $<TARGET_FILE:hil-dbc> ${HIL_DBC_REAL})
+  # 2^64 - 1, 2^53 + 1 (the first integer a double cannot hold), -(2^55 - 1) in 56 bits
+  # (two's complement 0x80000000000001), 0xFEDCBA9876543210 big endian.
+  foreach(case "U64=18446744073709551615|Wide64|300#FFFFFFFFFFFFFFFF"
+               "U64=9007199254740993|Wide64|300#0100000000002000"
+               "S56=-36028797018963967|Wide56|301#0100000000008000"
+               "M64=18364758544493064720|Motorola64|302#FEDCBA9876543210")
+    string(REPLACE "|" ";" fields "${case}")
+    list(GET fields 0 assignment)
+    list(GET fields 1 message)
+    list(GET fields 2 frame)
+    add_test(NAME hil_dbc_encode_exact_${assignment}
+      COMMAND $<TARGET_FILE:hil-dbc> encode ${HIL_DBC_REAL}/wide_integers.dbc ${message} ${assignment})
+    set_tests_properties(hil_dbc_encode_exact_${assignment} PROPERTIES
+      PASS_REGULAR_EXPRESSION "^${frame}\n$" LABELS unit)
+  endforeach()
   set_tests_properties(hil_dbc_decode_sample hil_dbc_decode_bad_lines_exit_3 hil_dbc_encode_torque
-    hil_dbc_encode_extended_value_name hil_dbc_parse_error_exit_1 hil_dbc_help PROPERTIES LABELS unit)
+    hil_dbc_encode_extended_value_name hil_dbc_parse_error_exit_1 hil_dbc_help
+    hil_dbc_dump_warnings hil_dbc_strict_overlap_exit_1 hil_dbc_decode_wide_integers
+    PROPERTIES LABELS unit)
 endif()
 
 # Independent oracle: canmatrix reads the same raw values (Debian's python3-canmatrix
@@ -53,7 +83,11 @@ if(TARGET hil-dbc AND HIL_SYSTEM_PYTHON3)
     COMMAND ${HIL_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/canmatrix_oracle.py
             --hil-dbc $<TARGET_FILE:hil-dbc> --frames 200 --random-messages 40
             ${PROJECT_SOURCE_DIR}/config/hil.dbc ${HIL_DBC_DATA}/codec_cases.dbc
-            ${HIL_DBC_DATA}/sloppy.dbc)
+            ${HIL_DBC_DATA}/sloppy.dbc ${HIL_DBC_DATA}/real_world/multiline_nodes.dbc
+            ${HIL_DBC_DATA}/real_world/independent_signals.dbc
+            ${HIL_DBC_DATA}/real_world/overlapping_signals.dbc
+            ${HIL_DBC_DATA}/real_world/sloppy_statements.dbc
+            ${HIL_DBC_DATA}/real_world/wide_integers.dbc)
   set_tests_properties(dbc_canmatrix_oracle PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 endif()
 

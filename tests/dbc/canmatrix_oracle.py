@@ -7,7 +7,10 @@ candump -L log, decoded by `hil-dbc decode --raw`, and compared signal by signal
 with canmatrix's Frame.decode() raw values. Bytes are drawn either from 0..255
 or from 0..7, so that small multiplexor values (which select variants) occur.
 canmatrix 0.9 does not decode extended multiplexing (SG_MUL_VAL_), so for such
-messages only the signals outside any multiplex variant are compared.
+messages only the signals outside any multiplex variant are compared. A signal
+reaching past its frame (a warning for hil-dbc, which never decodes it) makes
+canmatrix fail on the whole frame: it is left out of canmatrix's frame, and
+hil-dbc must not report it.
 
 Exit status: 0 all equal, 1 a mismatch, 77 canmatrix is not importable (skip).
 """
@@ -62,6 +65,18 @@ def signal_bits(start, length, intel):
     return bits
 
 
+def past_frame(frame):
+    """Remove and return the names of the signals that reach past the frame."""
+    names = set()
+    for sig in list(frame.signals):
+        start = sig.get_startbit(bit_numbering=1, start_little=sig.is_little_endian)
+        bits = signal_bits(start, sig.size, sig.is_little_endian)
+        if any(b >= 8 * frame.size or b < 0 for b in bits):
+            names.add(sig.name)
+            frame.signals.remove(sig)
+    return names
+
+
 def random_dbc(path, messages, rng):
     """A DBC of random, non-overlapping signals of every kind the format has."""
     out = ['VERSION "random"', "", "BU_: TX RX", ""]
@@ -96,6 +111,7 @@ def run(hil_dbc, dbc_path, frames_per_message, rng):
     db = canmatrix.formats.loadp_flat(dbc_path)
     frames = [f for f in db.frames
               if f.size > 0 and f.name != "VECTOR__INDEPENDENT_SIG_MSG"]
+    absent = {f.name: past_frame(f) for f in frames}
     log_lines = []
     expected = []
     for frame in frames:
@@ -128,6 +144,10 @@ def run(hil_dbc, dbc_path, frames_per_message, rng):
             mismatches += 1
             continue
         ours = dict(f.split("=", 1) for f in fields[2:])
+        if absent[frame.name].intersection(ours):
+            print(f"{dbc_path}: {frame.name}: hil-dbc decoded signals past the frame: {line}")
+            mismatches += 1
+            continue
         theirs = {name: d.raw_value for name, d in frame.decode(data).items()}
         keep = compared_signals(frame)
         if keep is not None:

@@ -76,10 +76,13 @@ TEST(Parser, SloppyRealWorldFile) {
   EXPECT_EQ(fraction.receivers, (std::vector<std::string>{"1stNode"}));
   EXPECT_EQ(m.signals[2].factor, 0.01);
   EXPECT_EQ(db.value_tables.at("OnOff").size(), 2u);
-  // The vendor statement is skipped with a warning naming its position.
-  ASSERT_EQ(db.warnings.size(), 1u);
-  EXPECT_NE(db.warnings[0].find("sloppy.dbc:26:1: unknown keyword 'FOO_BAR_'"), std::string::npos)
+  // The BA_ without ';' and the vendor statement: each a warning naming its position.
+  ASSERT_EQ(db.warnings.size(), 2u);
+  EXPECT_NE(db.warnings[0].find("sloppy.dbc:25:33: missing ';' at the end of BA_"),
+            std::string::npos)
       << db.warnings[0];
+  EXPECT_NE(db.warnings[1].find("sloppy.dbc:26:1: unknown keyword 'FOO_BAR_'"), std::string::npos)
+      << db.warnings[1];
 }
 
 TEST(Parser, MultiplexingIsResolved) {

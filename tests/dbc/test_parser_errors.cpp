@@ -13,11 +13,12 @@ struct ErrorCase {
   int line;
   int column;
   const char* message;  // a part of what()
+  bool strict = false;  // ParseOptions::strict (layout checks are warnings without it)
 };
 
 void expect_error(const ErrorCase& c) {
   try {
-    parse_string(c.text, "t.dbc");
+    parse_string(c.text, "t.dbc", ParseOptions{.strict = c.strict});
     ADD_FAILURE() << "no error for:\n" << c.text;
   } catch (const ParseError& e) {
     EXPECT_EQ(e.file(), "t.dbc");
@@ -43,21 +44,23 @@ TEST(ParserErrors, PositionsAndExpectations) {
       {"BO_ 1 M: 65 X\n", 1, 10, "expected a message length of 0..64 bytes, found 65"},
       {"BO_ 1 M: 8 X\n SG_ S : 60|8@1+ (1,0) [0|0] \"\" X\n", 2, 10,
        "expected signal 'S' to lie within the 8-byte frame of message 'M', found it reaching byte "
-       "8"},
+       "8",
+       true},
       {"BO_ 1 M: 2 X\n SG_ S : 7|24@0+ (1,0) [0|0] \"\" X\n", 2, 10,
-       "to lie within the 2-byte frame"},
+       "to lie within the 2-byte frame", true},
       {"BO_ 1 M: 8 X\n SG_ A : 0|8@1+ (1,0) [0|0] \"\" X\n SG_ B : 7|4@0+ (1,0) [0|0] \"\" X\n", 3,
        10,
        "expected signal 'B' not to overlap signal 'A' (line 2) in message 'M', found both using "
-       "bit 4"},
-      // Overlap within one multiplex variant is an error ...
+       "bit 4",
+       true},
+      // Strict: overlap within one multiplex variant is an error ...
       {"BO_ 1 M: 8 X\n SG_ Mx M : 0|8@1+ (1,0) [0|0] \"\" X\n"
        " SG_ A m1 : 8|8@1+ (1,0) [0|0] \"\" X\n SG_ B m1 : 12|8@1+ (1,0) [0|0] \"\" X\n",
-       4, 13, "not to overlap signal 'A'"},
+       4, 13, "not to overlap signal 'A'", true},
       // ... and so is a multiplexed signal overlapping an unconditional one.
       {"BO_ 1 M: 8 X\n SG_ Mx M : 0|8@1+ (1,0) [0|0] \"\" X\n"
        " SG_ A m1 : 4|8@1+ (1,0) [0|0] \"\" X\n",
-       3, 13, "not to overlap signal 'Mx'"},
+       3, 13, "not to overlap signal 'Mx'", true},
       {"BO_ 1 M: 8 X\n SG_ A m1 : 0|8@1+ (1,0) [0|0] \"\" X\n", 2, 13,
        "expected one multiplexor (M) for multiplexed signal 'A' in message 'M', found 0"},
       {"BO_ 1 M: 8 X\n SG_ A x1 : 0|8@1+ (1,0) [0|0] \"\" X\n", 2, 8,
@@ -71,7 +74,7 @@ TEST(ParserErrors, PositionsAndExpectations) {
        "expected a start bit, found 'x'"},
       {"BO_ 1 M: 8 X\n SG_ S : 0|8@1+ (1,0) [0|0] \"\" X\nSIG_VALTYPE_ 1 S : 1;\n", 3, 14,
        "expected signal 'S' to be 32 bits long for SIG_VALTYPE_ 1, found 8"},
-      {"BO_ 1 M: 8 X\nBO_ 1 N: 8 X\n", 2, 1, "expected a unique message id, found id 1 again"},
+      {"BO_ 1 M: 8 X\nBO_ 1 N: 8 X\n", 2, 5, "expected a unique message id, found id 1 again"},
       {"BO_ 1 M: 8 X\n SG_ S : 0|8@1+ (1,0) [0|0] \"\" X\n SG_ S : 8|8@1+ (1,0) [0|0] \"\" X\n", 3,
        10, "expected unique signal names in message 'M', found 'S' twice"},
       {" SG_ S : 0|8@1+ (1,0) [0|0] \"\" X\n", 1, 2, "expected BO_ before the first SG_"},
@@ -86,9 +89,14 @@ TEST(ParserErrors, PositionsAndExpectations) {
       {"BO_ 1 M: 8 X\n SG_ Mx M : 0|8@1+ (1,0) [0|0] \"\" X\n"
        " SG_ A m1 : 8|8@1+ (1,0) [0|0] \"\" X\nSG_MUL_VAL_ 1 A Mx 3-1;\n",
        4, 22, "expected a range low-high with low <= high"},
-      {"BO_ 2147483648 M: 8 X\nBO_ 2147483648 N: 8 X\n", 2, 1, "expected a unique message id"},
-      {"BO_ 4294967295 M: 8 X\n", 1, 1, "expected a 29-bit identifier"},
-      {"VAL_ 1 S 1 \"a\" 2 \"b\"", 1, 21, "expected ';', found end of file"},
+      {"BO_ 2147483648 M: 8 X\nBO_ 2147483648 N: 8 X\n", 2, 5, "expected a unique message id"},
+      // A bad identifier: the id, not BO_.
+      {"BO_ 4294967295 M: 8 X\n", 1, 5, "expected a 29-bit identifier"},
+      {"BO_ 1 M: 8 X\nBO_  4294967296 N: 8 X\n", 2, 6, "expected a message id below 2^32"},
+      {"BO_ 1 M: 8 X\nCM_ BO_ 99999999999 \"x\";\n", 2, 9, "expected a message id below 2^32"},
+      // Something other than ';' after a complete statement on its line.
+      {"CM_ \"a\" \"b\";\n", 1, 9, "expected ';', found '\"'"},
+      {"VAL_ 1 S 1 \"a\" 2 \"b\" x;\n", 1, 22, "expected a raw value, found 'x'"},
   };
   for (const ErrorCase& c : cases) expect_error(c);
 }

@@ -15,6 +15,8 @@ inline constexpr int kExitUsage = 2;     // bad arguments (unknown message, sign
 inline constexpr int kExitBadLines = 3;  // decode: some log lines were not frames
 
 int dump(const dbc::Database& db, std::ostream& out);
+// "warning: file:line:column: text", one per line.
+int print_warnings(const dbc::Database& db, std::ostream& out);
 
 struct DecodeOptions {
   bool raw = false;  // machine-readable: raw values only

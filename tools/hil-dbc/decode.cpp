@@ -98,7 +98,11 @@ int decode(const dbc::Database& db, std::istream& in, std::ostream& out, std::os
         out << " " << s.name << "=" << raw_text(s, raw);
         continue;
       }
-      out << " " << s.name << "=" << format_number(phys[i]);
+      // Exact for any width: a double carries 53 bits, such a signal up to 64.
+      const bool integer = (s.value_type == dbc::ValueType::kUnsigned ||
+                            s.value_type == dbc::ValueType::kSigned) &&
+                           s.factor == 1.0 && s.offset == 0.0;
+      out << " " << s.name << "=" << (integer ? raw_text(s, raw) : format_number(phys[i]));
       if (!s.unit.empty()) out << " " << s.unit;
       const auto signed_raw = s.value_type == dbc::ValueType::kSigned
                                   ? dbc::sign_extend(raw, s.length)

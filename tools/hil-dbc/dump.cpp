@@ -111,8 +111,12 @@ int dump(const dbc::Database& db, std::ostream& out) {
     }
     print_layout(m, out);
   }
-  for (const auto& w : db.warnings) out << "\nwarning: " << w;
   if (!db.warnings.empty()) out << "\n";
+  return print_warnings(db, out);
+}
+
+int print_warnings(const dbc::Database& db, std::ostream& out) {
+  for (const auto& w : db.warnings) out << "warning: " << w << "\n";
   return kExitOk;
 }
 

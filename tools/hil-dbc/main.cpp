@@ -21,11 +21,14 @@ COMMANDS
       with its signals (start bit|length as in the DBC, byte order, type, factor,
       offset, [min, max], unit, multiplexing, value table) and a map of the frame
       (one row per byte, bits 7..0, a letter per signal, '#' where multiplexed
-      signals share a bit). Warnings about tolerated sloppiness come last.
+      signals share a bit). Warnings about tolerated sloppiness come last, one
+      per line as "warning: FILE:LINE:COLUMN: text".
+      --warnings prints only the warnings, nothing else.
 
   decode FILE.dbc [LOG]
       Reads a candump log from LOG or standard input and prints one line per
       frame:  (timestamp) interface ID Message Signal=value unit (value name) ...
+      Signals of factor 1 and offset 0 print as exact integers (also 64-bit ones).
       Accepted lines: candump -L  "(1436509052.249713) vcan0 123#DEADBEEF",
       CAN FD "123##1<data>"; the default candump screen format
       "vcan0  123   [4]  DE AD BE EF" (also with a leading "(timestamp)");
@@ -40,11 +43,22 @@ COMMANDS
       MESSAGE is a message name or id (decimal or 0x hex). VALUE is a physical
       value or a value-table name (Gear=Drive). Unassigned signals take their
       GenSigStartValue, else 0. Values outside [min, max] or the raw range are
-      saturated (with a warning on stderr), rounded half to even. Prints a frame
+      saturated (with a warning on stderr), rounded half to even. An integer VALUE
+      of a signal with factor 1 and offset 0 is encoded exactly, not through a
+      double (56- and 64-bit counters, ids, serial numbers). Prints a frame
       for cansend: "123#DEADBEEF", extended "18FEF1FE#...", CAN FD "123##1...".
+
+OPTIONS OF EVERY COMMAND
+  --strict
+      Signals sharing bits (aliases, a raw and a scaled view of the same bits)
+      and signals reaching past their frame are errors (exit status 1). Without
+      it they are warnings: overlapping signals all decode; a signal past its
+      frame is never decoded ("missing") nor encoded. decode and encode print
+      the DBC file's warnings on stderr.
 
 EXAMPLES
   hil-dbc dump /etc/hil-sim/hil.dbc
+  hil-dbc dump --warnings --strict vendor.dbc
   candump -L vcan0 | hil-dbc decode /etc/hil-sim/hil.dbc
   cansend vcan0 $(hil-dbc encode hil.dbc ECU_TorqueCmd TorqueCmd_FL=100 TorqueCmd_FR=100)
 
@@ -67,15 +81,24 @@ int main(int argc, char** argv) {
   std::string message;
   std::vector<std::string> assignments;
   hil::dbc_tool::DecodeOptions decode_options;
+  hil::dbc::ParseOptions parse_options;
+  bool warnings_only = false;
   int fd_flags = 1;
+  const auto add_strict = [&](CLI::App* command) {
+    command->add_flag("--strict", parse_options.strict,
+                      "Overlapping signals and signals past their frame are errors");
+  };
 
   auto* dump = app.add_subcommand("dump", "Print messages, signals and frame layout");
   dump->add_option("FILE", dbc_path, "DBC file")->required()->check(CLI::ExistingFile);
+  dump->add_flag("--warnings", warnings_only, "Print only the warnings");
+  add_strict(dump);
 
   auto* decode = app.add_subcommand("decode", "Decode a candump log (file or stdin)");
   decode->add_option("FILE", dbc_path, "DBC file")->required()->check(CLI::ExistingFile);
   decode->add_option("LOG", log_path, "candump log; standard input if absent or '-'");
   decode->add_flag("--raw", decode_options.raw, "Raw values only, machine-readable");
+  add_strict(decode);
 
   auto* encode = app.add_subcommand("encode", "Encode one frame for cansend");
   encode->add_option("FILE", dbc_path, "DBC file")->required()->check(CLI::ExistingFile);
@@ -83,17 +106,22 @@ int main(int argc, char** argv) {
   encode->add_option("SIGNAL=VALUE", assignments, "Physical value or value name per signal");
   encode->add_option("--fd-flags", fd_flags, "CAN FD flags digit after '##' (1: bit-rate switch)")
       ->check(CLI::Range(0, 15));
+  add_strict(encode);
 
   CLI11_PARSE(app, argc, argv);
 
   hil::dbc::Database db;
   try {
-    db = hil::dbc::parse_file(dbc_path);
+    db = hil::dbc::parse_file(dbc_path, parse_options);
   } catch (const hil::dbc::ParseError& e) {
     std::cerr << e.what() << "\n";
     return hil::dbc_tool::kExitDbcError;
   }
-  if (*dump) return hil::dbc_tool::dump(db, std::cout);
+  if (*dump) {
+    if (warnings_only) return hil::dbc_tool::print_warnings(db, std::cout);
+    return hil::dbc_tool::dump(db, std::cout);
+  }
+  hil::dbc_tool::print_warnings(db, std::cerr);
   if (*encode) {
     return hil::dbc_tool::encode(db, message, assignments, fd_flags, std::cout, std::cerr);
   }

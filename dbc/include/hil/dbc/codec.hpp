@@ -70,7 +70,7 @@ class MessageCodec {
   const Message* message_;
   std::vector<SignalPlan> plans_;
   std::vector<std::uint32_t> encode_order_;  // multiplexors before the signals they select
-  bool multiplexed_ = false;
+  bool gather_first_word_ = false;  // encode may OR the signals of bytes 0..7 in a register
 };
 
 }  // namespace hil::dbc

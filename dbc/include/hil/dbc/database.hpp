@@ -86,7 +86,8 @@ struct Database {
   std::vector<Message> messages;
   std::map<std::string, std::vector<ValueDescription>, std::less<>> value_tables;
   Attributes database_attributes;
-  std::vector<std::string> warnings;  // tolerated sloppiness, skipped sections
+  // Tolerated sloppiness and skipped sections, each "file:line:column: text".
+  std::vector<std::string> warnings;
 
   const Message* find(std::uint32_t id, bool extended) const;
   const Message* find(std::string_view message_name) const;
@@ -112,7 +113,15 @@ class ParseError : public std::runtime_error {
   int column_;
 };
 
-Database parse_file(const std::filesystem::path& path);
-Database parse_string(std::string_view text, std::string_view file_name = "<string>");
+struct ParseOptions {
+  // Signals sharing a bit while they can be present together, and signals
+  // reaching past their frame, are errors; by default they are warnings (both
+  // overlapping signals decode; a signal past the frame is always absent).
+  bool strict = false;
+};
+
+Database parse_file(const std::filesystem::path& path, const ParseOptions& options = {});
+Database parse_string(std::string_view text, std::string_view file_name = "<string>",
+                      const ParseOptions& options = {});
 
 }  // namespace hil::dbc
