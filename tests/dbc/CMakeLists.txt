@@ -7,6 +7,7 @@ set(HIL_DBC_TEST_DEFS
 hil_gtest(NAME test_dbc
   SOURCES test_parser.cpp test_parser_errors.cpp test_codec.cpp test_codec_roundtrip.cpp
           test_e2e.cpp test_large_input.cpp test_real_world.cpp
+          test_corpus.cpp
   LIBS hil_dbc)
 target_compile_definitions(test_dbc PRIVATE ${HIL_DBC_TEST_DEFS})
 
@@ -87,7 +88,14 @@ if(TARGET hil-dbc AND HIL_SYSTEM_PYTHON3)
             ${HIL_DBC_DATA}/real_world/independent_signals.dbc
             ${HIL_DBC_DATA}/real_world/overlapping_signals.dbc
             ${HIL_DBC_DATA}/real_world/sloppy_statements.dbc
-            ${HIL_DBC_DATA}/real_world/wide_integers.dbc)
+            ${HIL_DBC_DATA}/real_world/wide_integers.dbc
+            ${HIL_DBC_DATA}/corpus/attributes_everywhere.dbc
+            ${HIL_DBC_DATA}/corpus/bom_crlf_whitespace.dbc
+            ${HIL_DBC_DATA}/corpus/latin1_comments.dbc
+            ${HIL_DBC_DATA}/corpus/multiline_sections.dbc
+            ${HIL_DBC_DATA}/corpus/multiplexing.dbc
+            ${HIL_DBC_DATA}/corpus/names_and_numbers.dbc
+            ${HIL_DBC_DATA}/corpus/sloppy_vendor.dbc)
   set_tests_properties(dbc_canmatrix_oracle PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 endif()
 
