@@ -1,6 +1,7 @@
 #include "hil/dbc/codec.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -11,7 +12,28 @@
 namespace hil::dbc {
 
 struct MessageCodec::SignalPlan {
-  // Fast path: the signal lies in the 8 bytes from window_base, which are read
+  // The fields of the word path first (one cache line): in a message of at most
+  // 8 bytes the raw value is (word >> word_shift) & raw_mask, the payload read as
+  // one 64-bit word, little-endian for Intel, big-endian for Motorola.
+  std::uint64_t raw_mask = 0;
+  double factor = 1.0;
+  double offset = 0.0;
+  std::uint8_t word_shift = 0;
+  bool big_endian = false;
+  std::uint8_t length = 0;
+  ValueType type = ValueType::kUnsigned;
+  bool clamp_phys = false;  // [min, max] given (not both 0)
+  // For a power-of-two factor, multiplying by its reciprocal is exactly the
+  // division (both scale by 2^-k), and a multiplication is much cheaper.
+  bool factor_power_of_two = false;
+  bool narrow_integer = false;  // (un)signed and at most 63 bits: encode's inline case
+  double inverse_factor = 1.0;
+  double minimum = 0.0;
+  double maximum = 0.0;
+  // Raw bit range as doubles: [raw_low, raw_high_exclusive), exact powers of two.
+  double raw_low = 0.0;
+  double raw_high_exclusive = 0.0;
+  // Other messages: the signal lies in the 8 bytes from window_base, which are read
   // as one 64-bit word (little-endian for Intel, big-endian for Motorola), so
   // extraction is one shift and one mask. Else the byte-wise steps are used.
   bool window = false;
@@ -20,22 +42,7 @@ struct MessageCodec::SignalPlan {
   std::uint8_t window_shift = 0;
   std::array<detail::BitStep, 9> steps{};
   std::uint8_t step_count = 0;
-  std::uint8_t length = 0;
-  ValueType type = ValueType::kUnsigned;
-  bool clamp_phys = false;  // [min, max] given (not both 0)
   std::uint32_t end_byte = 0;
-  double factor = 1.0;
-  double offset = 0.0;
-  // For a power-of-two factor, multiplying by its reciprocal is exactly the
-  // division (both scale by 2^-k), and a multiplication is much cheaper.
-  bool factor_power_of_two = false;
-  double inverse_factor = 1.0;
-  double minimum = 0.0;
-  double maximum = 0.0;
-  std::uint64_t raw_mask = 0;
-  // Raw bit range as doubles: [raw_low, raw_high_exclusive), exact powers of two.
-  double raw_low = 0.0;
-  double raw_high_exclusive = 0.0;
   std::int32_t mux_parent = -1;  // index of the multiplexor selecting this signal
   const MuxRange* ranges = nullptr;
   std::size_t range_count = 0;
@@ -155,6 +162,9 @@ std::uint64_t to_integer_raw(const Plan& p, double scaled, bool& saturated) noex
     saturated = true;
     return p.raw_mask;
   }
+  // Below 2^63 the signed conversion is exact and one instruction; the unsigned
+  // one is a branchy sequence on x86-64.
+  if (p.length < 64) return static_cast<std::uint64_t>(static_cast<std::int64_t>(r));
   return static_cast<std::uint64_t>(r);
 }
 
@@ -200,6 +210,47 @@ std::uint64_t to_raw(const Plan& p, double phys, bool& saturated) noexcept {
   return to_integer_raw(p, scaled, saturated);
 }
 
+// The raw value encode writes for phys, counted in result when saturated or not finite.
+std::uint64_t encoded_raw(const Plan& p, double phys, EncodeResult& result) noexcept {
+  // Inline, the common case: an integer signal whose value lies inside [min, max]
+  // and whose rounded raw value fits its bits (NaN fails these comparisons). The
+  // same arithmetic as to_raw, which handles the rest.
+  if (p.narrow_integer && (!p.clamp_phys || (phys >= p.minimum && phys <= p.maximum))) {
+    const double scaled =
+        p.factor_power_of_two ? (phys - p.offset) * p.inverse_factor : (phys - p.offset) / p.factor;
+    const double r = round_half_even(scaled);
+    if (r >= p.raw_low && r < p.raw_high_exclusive) {
+      return static_cast<std::uint64_t>(static_cast<std::int64_t>(r)) & p.raw_mask;
+    }
+  }
+  bool saturated = false;
+  if (!std::isfinite(phys)) {
+    ++result.non_finite;
+    return p.has_start_raw ? p.start_raw : to_raw(p, 0.0, saturated);
+  }
+  const std::uint64_t raw = to_raw(p, phys, saturated);
+  if (saturated) ++result.saturated;
+  return raw;
+}
+
+// The payload's first 8 bytes (zeros beyond length) as words of both byte orders.
+struct Words {
+  std::uint64_t little = 0;
+  std::uint64_t big = 0;
+};
+Words load_words(const std::uint8_t* data, std::size_t length) noexcept {
+  std::array<std::uint8_t, 8> bytes{};
+  std::memcpy(bytes.data(), data, std::min<std::size_t>(length, 8));
+  return {load_word(bytes.data(), false), load_word(bytes.data(), true)};
+}
+
+std::uint64_t word_raw(const Plan& p, const Words& w) noexcept {
+  return ((p.big_endian ? w.big : w.little) >> p.word_shift) & p.raw_mask;
+}
+
+constexpr std::size_t kMaxSwitchTable = 256;         // switch values with a list of their signals
+constexpr std::size_t kMaxVariantMembers = 1u << 16;  // entries of all those lists
+
 }  // namespace
 
 MessageCodec::MessageCodec(const Message& message) : message_(&message) {
@@ -208,6 +259,7 @@ MessageCodec::MessageCodec(const Message& message) : message_(&message) {
   bool multiplexed = false;
   bool overlapping = false;
   std::bitset<detail::kMaxPayloadBits> used_bits;
+  std::vector<std::uint64_t> word_bits(signals.size(), 0);  // bits 0..63 of each signal
   for (std::size_t i = 0; i < signals.size(); ++i) {
     const Signal& s = signals[i];
     Plan& p = plans_[i];
@@ -215,9 +267,17 @@ MessageCodec::MessageCodec(const Message& message) : message_(&message) {
     // decodes and is never written.
     auto layout = detail::bit_layout(s.start_bit, s.length, s.byte_order);
     if (layout && layout->end_byte > message.length) layout.reset();
+    p.big_endian = s.byte_order == ByteOrder::kMotorola;
     if (layout) {
       overlapping = overlapping || (used_bits & layout->bits).any();
       used_bits |= layout->bits;
+      word_bits[i] = (layout->bits & std::bitset<detail::kMaxPayloadBits>(~std::uint64_t{0})).to_ullong();
+      // The raw LSB (the first step) sits at this bit of the word of bytes 0..7.
+      const detail::BitStep& lsb = layout->steps[0];
+      if (layout->end_byte <= 8) {
+        p.word_shift = static_cast<std::uint8_t>(p.big_endian ? 56 - 8 * lsb.byte + lsb.shift
+                                                              : 8 * lsb.byte + lsb.shift);
+      }
       p.steps = layout->steps;
       p.step_count = layout->step_count;
       p.end_byte = layout->end_byte;
@@ -239,6 +299,8 @@ MessageCodec::MessageCodec(const Message& message) : message_(&message) {
     const bool is_signed = s.value_type == ValueType::kSigned;
     p.raw_low = is_signed ? -std::ldexp(1.0, p.length - 1) : 0.0;
     p.raw_high_exclusive = std::ldexp(1.0, is_signed ? p.length - 1 : p.length);
+    p.narrow_integer =
+        (is_signed || s.value_type == ValueType::kUnsigned) && p.length < 64;
     if (layout && message.length >= 8) {
       std::uint32_t first_byte = layout->steps[0].byte;
       for (std::uint8_t k = 0; k < layout->step_count; ++k) {
@@ -288,6 +350,80 @@ MessageCodec::MessageCodec(const Message& message) : message_(&message) {
   for (std::size_t i = 0; i < plans_.size(); ++i) encode_order_[i] = static_cast<std::uint32_t>(i);
   std::stable_sort(encode_order_.begin(), encode_order_.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return depth[a] < depth[b]; });
+  plan_word_path(word_bits);
+}
+
+// The word path serves messages of at most 8 bytes whose multiplexed signals
+// (if any) all depend on one unconditional switch: the switch is read once and
+// its value indexes the list of the signals it selects, so a frame costs its
+// present signals only.
+void MessageCodec::plan_word_path(const std::vector<std::uint64_t>& word_bits) {
+  if (message_->length > 8) return;
+  constexpr auto kOutside = std::numeric_limits<std::uint32_t>::max();
+  std::int32_t selector = -1;
+  for (std::size_t i = 0; i < plans_.size(); ++i) {
+    const Plan& p = plans_[i];
+    const auto index = static_cast<std::uint32_t>(i);
+    if (p.end_byte == kOutside) {
+      ++out_of_frame_;  // never decoded, always missing
+    } else if (p.mux_parent < 0) {
+      unconditional_.push_back(index);
+    } else if (selector < 0 || p.mux_parent == selector) {
+      selector = p.mux_parent;
+      multiplexed_.push_back(index);
+    } else {
+      return;  // several switches: the general path
+    }
+  }
+  if (selector >= 0) {
+    const Plan& sw = plans_[static_cast<std::size_t>(selector)];
+    if (sw.mux_parent >= 0 || sw.end_byte == kOutside) return;  // a cascade, or never present
+    std::uint64_t top = 0;
+    for (const std::uint32_t i : multiplexed_) {
+      const Plan& p = plans_[i];
+      for (std::size_t k = 0; k < p.range_count; ++k) {
+        top = std::max<std::uint64_t>(top, std::min<std::uint64_t>(p.ranges[k].high,
+                                                                   kMaxSwitchTable - 1));
+        switch_beyond_table_ = switch_beyond_table_ || p.ranges[k].high >= kMaxSwitchTable;
+      }
+    }
+    for (std::uint64_t value = 0; value <= top; ++value) {
+      variant_begin_.push_back(static_cast<std::uint32_t>(variant_members_.size()));
+      for (const std::uint32_t i : multiplexed_) {
+        if (in_ranges(plans_[i], value)) variant_members_.push_back(i);
+      }
+      if (variant_members_.size() > kMaxVariantMembers) {
+        variant_begin_.clear();
+        variant_members_.clear();
+        return;
+      }
+    }
+    variant_begin_.push_back(static_cast<std::uint32_t>(variant_members_.size()));
+    switch_ = selector;
+  }
+  // Encode ORs what it writes: no two signals present together may share a bit.
+  std::uint64_t fixed = 0;
+  bool shared = false;
+  for (const std::uint32_t i : unconditional_) {
+    shared = shared || (fixed & word_bits[i]) != 0;
+    fixed |= word_bits[i];
+  }
+  for (std::size_t v = 0; v + 1 < variant_begin_.size(); ++v) {
+    std::uint64_t used = fixed;
+    for (std::uint32_t k = variant_begin_[v]; k < variant_begin_[v + 1]; ++k) {
+      shared = shared || (used & word_bits[variant_members_[k]]) != 0;
+      used |= word_bits[variant_members_[k]];
+    }
+  }
+  if (switch_beyond_table_) {  // any combination may be selected there: all must be disjoint
+    std::uint64_t used = fixed;
+    for (const std::uint32_t i : multiplexed_) {
+      shared = shared || (used & word_bits[i]) != 0;
+      used |= word_bits[i];
+    }
+  }
+  word_decode_ = true;
+  word_encode_ = !shared;
 }
 
 MessageCodec::~MessageCodec() = default;
@@ -329,6 +465,7 @@ DecodeResult MessageCodec::decode(std::span<const std::uint8_t> data, std::span<
   const std::size_t n = plans_.size();
   if (phys.size() < n || valid.size() < n) return result;
   const std::size_t size = data.size();
+  if (word_decode_ && size >= message_->length) return decode_word(data.data(), phys, valid);
   for (std::size_t i = 0; i < n; ++i) {
     const Plan& p = plans_[i];
     valid[i] = 0;
@@ -344,6 +481,36 @@ DecodeResult MessageCodec::decode(std::span<const std::uint8_t> data, std::span<
     phys[i] = to_phys(p, extract(p, data.data(), size));
     valid[i] = 1;
     ++result.decoded;
+  }
+  return result;
+}
+
+DecodeResult MessageCodec::decode_word(const std::uint8_t* data, std::span<double> phys,
+                                       std::span<std::uint8_t> valid) const noexcept {
+  const Words words = load_words(data, message_->length);
+  std::fill_n(valid.data(), plans_.size(), std::uint8_t{0});
+  const auto one = [&](std::uint32_t i) {
+    const Plan& p = plans_[i];
+    phys[i] = to_phys(p, word_raw(p, words));
+    valid[i] = 1;
+  };
+  DecodeResult result;
+  result.missing = out_of_frame_;
+  for (const std::uint32_t i : unconditional_) one(i);
+  result.decoded = unconditional_.size();
+  if (switch_ < 0) return result;
+  const std::uint64_t value = word_raw(plans_[static_cast<std::size_t>(switch_)], words);
+  if (value + 1 < variant_begin_.size()) {
+    for (std::uint32_t k = variant_begin_[value]; k < variant_begin_[value + 1]; ++k) {
+      one(variant_members_[k]);
+    }
+    result.decoded += variant_begin_[value + 1] - variant_begin_[value];
+  } else if (switch_beyond_table_) {
+    for (const std::uint32_t i : multiplexed_) {
+      if (!in_ranges(plans_[i], value)) continue;
+      one(i);
+      ++result.decoded;
+    }
   }
   return result;
 }
@@ -367,6 +534,7 @@ EncodeResult MessageCodec::encode(std::span<const double> phys,
     result.short_buffer = true;
     return result;
   }
+  if (word_encode_) return encode_word(phys.data(), data.data());
   std::fill_n(data.data(), length, std::uint8_t{0});
   // The signals of the first 8 bytes are gathered in registers and stored once.
   const bool gather = gather_first_word_;
@@ -378,15 +546,7 @@ EncodeResult MessageCodec::encode(std::span<const double> phys,
     if (p.mux_parent >= 0 && presence(plans_, i, data.data(), length) != Presence::kPresent) {
       continue;
     }
-    bool saturated = false;
-    std::uint64_t raw = 0;
-    if (!std::isfinite(phys[i])) {
-      ++result.non_finite;
-      raw = p.has_start_raw ? p.start_raw : to_raw(p, 0.0, saturated);
-    } else {
-      raw = to_raw(p, phys[i], saturated);
-      if (saturated) ++result.saturated;
-    }
+    const std::uint64_t raw = encoded_raw(p, phys[i], result);
     if (gather && p.window && p.window_base == 0) {
       (p.window_big_endian ? gathered_be : gathered_le) |= (raw & p.raw_mask) << p.window_shift;
     } else {
@@ -398,6 +558,41 @@ EncodeResult MessageCodec::encode(std::span<const double> phys,
     const std::uint64_t w = load_word(data.data(), false);
     store_word(data.data(), w | gathered_le | __builtin_bswap64(gathered_be), false);
   }
+  return result;
+}
+
+EncodeResult MessageCodec::encode_word(const double* phys, std::uint8_t* data) const noexcept {
+  EncodeResult result;
+  Words words;
+  // The (masked) raw value written; no two signals share a bit, so OR merges.
+  const auto one = [&](std::uint32_t i) {
+    const Plan& p = plans_[i];
+    const std::uint64_t raw = encoded_raw(p, phys[i], result) & p.raw_mask;
+    const std::uint64_t bits = raw << p.word_shift;
+    words.little |= p.big_endian ? 0 : bits;
+    words.big |= p.big_endian ? bits : 0;
+    return raw;
+  };
+  std::uint64_t value = 0;
+  const auto selector = static_cast<std::uint32_t>(switch_);
+  for (const std::uint32_t i : unconditional_) {
+    const std::uint64_t raw = one(i);
+    if (i == selector) value = raw;
+  }
+  if (switch_ >= 0) {
+    if (value + 1 < variant_begin_.size()) {
+      for (std::uint32_t k = variant_begin_[value]; k < variant_begin_[value + 1]; ++k) {
+        one(variant_members_[k]);
+      }
+    } else if (switch_beyond_table_) {
+      for (const std::uint32_t i : multiplexed_) {
+        if (in_ranges(plans_[i], value)) one(i);
+      }
+    }
+  }
+  std::array<std::uint8_t, 8> bytes{};
+  store_word(bytes.data(), words.little | __builtin_bswap64(words.big), false);
+  std::memcpy(data, bytes.data(), message_->length);
   return result;
 }
 

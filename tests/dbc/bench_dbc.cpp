@@ -1,11 +1,17 @@
-// Codec and parser speed. Goals (issue 4): decode of an 8-byte frame with 8
-// mixed Intel/Motorola signals <= 25 ns, encode <= 50 ns, parse 1 MB <= 100 ms.
+// Codec and parser speed. Goals: decode of an 8-byte frame with 8 mixed
+// Intel/Motorola signals <= 25 ns, encode <= 50 ns, parse 1 MB <= 100 ms.
 // BM_DecodeBitByBit is the baseline of the same frame decoded one bit at a time
 // (how common open DBC libraries do it), measured in the same run for a ratio.
+// The shapes of real files that are hard for a codec: a multiplexed message of
+// 60 signals (one switch, ten variants) and 34 one-bit flags, over 1000 random
+// payloads.
 #include <benchmark/benchmark.h>
 
 #include <array>
+#include <cstring>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "hil/dbc/codec.hpp"
 #include "hil/dbc/database.hpp"
@@ -89,6 +95,101 @@ void BM_DecodeBitByBit(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_DecodeBitByBit);
+
+// Switch "Page" in byte 0 selects one of ten variants of 5 or 6 signals in bytes 1..7.
+std::string shapes_dbc() {
+  std::string text = "BO_ 258 Mux60: 8 A\n SG_ Page M : 0|8@1+ (1,0) [0|255] \"\" B\n";
+  int n = 0;
+  for (int variant = 0; variant < 10; ++variant) {
+    const std::vector<int> widths =
+        variant < 9 ? std::vector<int>{8, 8, 16, 8, 8, 8} : std::vector<int>{16, 16, 8, 8, 8};
+    int bit = 8;
+    for (const int w : widths) {
+      text += " SG_ P" + std::to_string(variant) + "_" + std::to_string(n) + " m" +
+              std::to_string(variant) + " : " + std::to_string(bit) + "|" + std::to_string(w) +
+              "@1" + (n % 3 == 0 ? "-" : "+") + " (0.1,-5) [0|0] \"\" B\n";
+      bit += w;
+      ++n;
+    }
+  }
+  text += "BO_ 259 Flags34: 8 A\n";
+  for (int i = 0; i < 34; ++i) {
+    text += " SG_ F" + std::to_string(i) + " : " + std::to_string(i) + "|1@1+ (1,0) [0|1] \"\" B\n";
+  }
+  return text;
+}
+
+const hil::dbc::Database& shapes() {
+  static const hil::dbc::Database db = hil::dbc::parse_string(shapes_dbc(), "shapes.dbc");
+  return db;
+}
+
+constexpr std::size_t kPayloads = 1000;
+
+// Random payloads; with a switch, byte 0 in 0..11 so that most frames select a variant.
+std::vector<std::array<std::uint8_t, 8>> random_payloads(bool switch_in_byte0) {
+  std::mt19937_64 rng(1);
+  std::vector<std::array<std::uint8_t, 8>> out(kPayloads);
+  for (auto& p : out) {
+    const std::uint64_t w = rng();
+    std::memcpy(p.data(), &w, sizeof w);
+    if (switch_in_byte0) p[0] = static_cast<std::uint8_t>(rng() % 12);
+  }
+  return out;
+}
+
+// Per item: one message of the 1000 payloads.
+void decode_payloads(benchmark::State& state, const hil::dbc::Message& m, bool mux) {
+  const hil::dbc::MessageCodec codec(m);
+  const auto payloads = random_payloads(mux);
+  std::vector<double> phys(codec.signal_count());
+  std::vector<std::uint8_t> valid(codec.signal_count());
+  for (auto _ : state) {
+    for (const auto& p : payloads) {
+      codec.decode(p, phys, valid);
+      benchmark::DoNotOptimize(phys.data());
+      benchmark::ClobberMemory();
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kPayloads));
+}
+
+void encode_payloads(benchmark::State& state, const hil::dbc::Message& m, bool mux) {
+  const hil::dbc::MessageCodec codec(m);
+  const std::size_t n = codec.signal_count();
+  std::vector<double> phys(n * kPayloads);
+  std::vector<std::uint8_t> valid(n);
+  const auto payloads = random_payloads(mux);
+  for (std::size_t k = 0; k < kPayloads; ++k) {
+    codec.decode(payloads[k], std::span(phys).subspan(k * n, n), valid);
+  }
+  std::array<std::uint8_t, 8> data{};
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < kPayloads; ++k) {
+      codec.encode(std::span<const double>(phys).subspan(k * n, n), data);
+      benchmark::DoNotOptimize(data.data());
+      benchmark::ClobberMemory();
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kPayloads));
+}
+
+void BM_DecodeMux60(benchmark::State& state) {
+  decode_payloads(state, shapes().messages[0], true);
+}
+BENCHMARK(BM_DecodeMux60);
+void BM_EncodeMux60(benchmark::State& state) {
+  encode_payloads(state, shapes().messages[0], true);
+}
+BENCHMARK(BM_EncodeMux60);
+void BM_DecodeFlags34(benchmark::State& state) {
+  decode_payloads(state, shapes().messages[1], false);
+}
+BENCHMARK(BM_DecodeFlags34);
+void BM_EncodeFlags34(benchmark::State& state) {
+  encode_payloads(state, shapes().messages[1], false);
+}
+BENCHMARK(BM_EncodeFlags34);
 
 std::string one_megabyte_dbc() {
   std::string text = "VERSION \"bench\"\n\nBU_: A B\n\n";

@@ -67,10 +67,26 @@ class MessageCodec {
   struct SignalPlan;  // defined by the implementation
 
  private:
+  void plan_word_path(const std::vector<std::uint64_t>& word_bits);
+  DecodeResult decode_word(const std::uint8_t* data, std::span<double> phys,
+                           std::span<std::uint8_t> valid) const noexcept;
+  EncodeResult encode_word(const double* phys, std::uint8_t* data) const noexcept;
+
   const Message* message_;
   std::vector<SignalPlan> plans_;
   std::vector<std::uint32_t> encode_order_;  // multiplexors before the signals they select
   bool gather_first_word_ = false;  // encode may OR the signals of bytes 0..7 in a register
+  // The word path (messages of at most 8 bytes, at most one unconditional switch).
+  bool word_decode_ = false;
+  bool word_encode_ = false;                  // and no two signals share a bit
+  std::vector<std::uint32_t> unconditional_;  // signals inside the frame without a switch
+  std::vector<std::uint32_t> multiplexed_;    // signals inside the frame selected by switch_
+  std::int32_t switch_ = -1;
+  // Signals selected by switch value v: variant_members_[variant_begin_[v] .. variant_begin_[v+1]).
+  std::vector<std::uint32_t> variant_begin_;
+  std::vector<std::uint32_t> variant_members_;
+  bool switch_beyond_table_ = false;  // some values above the table select signals too
+  std::uint32_t out_of_frame_ = 0;    // signals past the frame: always missing
 };
 
 }  // namespace hil::dbc
