@@ -148,6 +148,33 @@ TEST(Codec, ExtendedMultiplexingCascadedAndRanges) {
   EXPECT_EQ(encode(codec, phys), (Bytes{0x31, 0x42, 0, 0, 0, 0, 0, 0}));
 }
 
+TEST(Codec, SwitchValuesAboveTheTableAndShortMessages) {
+  // A 16-bit switch whose ranges reach above 255, in a 3-byte message; A is
+  // selected by 1 and by 300..400, B by 2, a Motorola C (byte 2 bits 7..4) by
+  // 1000 only. The switch is little-endian in bytes 0..1, A/B/C in byte 2.
+  const Database db = parse_string(
+      "BO_ 1 M: 3 X\n SG_ Sw M : 0|16@1+ (1,0) [0|0] \"\" X\n"
+      " SG_ A m1 : 16|8@1+ (1,0) [0|0] \"\" X\n SG_ B m2 : 16|8@1- (2,0) [0|0] \"\" X\n"
+      " SG_ C m3 : 23|4@0+ (1,0) [0|0] \"\" X\n"
+      "SG_MUL_VAL_ 1 A Sw 1-1, 300-400;\nSG_MUL_VAL_ 1 C Sw 1000-1000;\n");
+  const MessageCodec codec(db.messages[0]);
+  const auto a = decode(codec, {0x2C, 0x01, 0x7B});  // Sw = 0x12C = 300
+  EXPECT_EQ(a.result.decoded, 2u);
+  EXPECT_EQ(a.at(codec, "A"), 0x7B);
+  EXPECT_FALSE(a.is_valid(codec, "B"));
+  const auto b = decode(codec, {0x02, 0x00, 0xFF});  // Sw = 2, B = -1 * 2
+  EXPECT_EQ(b.at(codec, "B"), -2.0);
+  EXPECT_FALSE(b.is_valid(codec, "A"));
+  const auto c = decode(codec, {0xE8, 0x03, 0xA0});  // Sw = 1000, C = byte2 bits 7..4 = 0xA
+  EXPECT_EQ(c.result.decoded, 2u);
+  EXPECT_EQ(c.at(codec, "C"), 0xA);
+  const auto none = decode(codec, {0x01, 0x02, 0xFF});  // Sw = 513: nothing selected
+  EXPECT_EQ(none.result.decoded, 1u);
+  EXPECT_EQ(encode(codec, {401, 5, 0, 0}), (Bytes{0x91, 0x01, 0x00}));  // 401 selects nothing
+  EXPECT_EQ(encode(codec, {400, 5, 0, 0}), (Bytes{0x90, 0x01, 0x05}));
+  EXPECT_EQ(encode(codec, {1000, 5, 0, 9}), (Bytes{0xE8, 0x03, 0x90}));
+}
+
 TEST(Codec, CanFd64ByteFrame) {
   const Message& m = message(codec_cases(), "FdBig");
   EXPECT_TRUE(m.fd);
