@@ -80,30 +80,24 @@ TEST(RealWorld, OverlappingSignalsWarnAndDecodeBoth) {
   EXPECT_EQ(data, (std::vector<std::uint8_t>{0xC8, 0x12, 0, 0, 0x5A, 0, 0, 0}));
 }
 
+void expect_strict_error(std::string_view file, int line, int column, std::string_view text) {
+  try {
+    parse_file(real_world(file), ParseOptions{.strict = true});
+    ADD_FAILURE() << file;
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.line(), line);
+    EXPECT_EQ(e.column(), column);
+    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+  }
+}
+
 TEST(RealWorld, StrictMakesOverlapAndSignalsPastTheFrameErrors) {
   const ParseOptions strict{.strict = true};
-  try {
-    parse_file(real_world("overlapping_signals.dbc"), strict);
-    ADD_FAILURE();
-  } catch (const ParseError& e) {
-    EXPECT_EQ(e.line(), 7);
-    EXPECT_EQ(e.column(), 14);
-    EXPECT_NE(std::string(e.what()).find("expected signal 'Speed' not to overlap signal "
-                                         "'SpeedRaw' (line 6) in message 'Speed', found both using "
-                                         "bit 0"),
-              std::string::npos)
-        << e.what();
-  }
-  try {
-    parse_file(real_world("sloppy_statements.dbc"), strict);
-    ADD_FAILURE();
-  } catch (const ParseError& e) {
-    EXPECT_EQ(e.line(), 8);
-    EXPECT_EQ(e.column(), 13);
-    EXPECT_NE(std::string(e.what()).find("expected signal 'Past' to lie within the 8-byte frame"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_strict_error("overlapping_signals.dbc", 7, 14,
+                      "expected signal 'Speed' not to overlap signal 'SpeedRaw' (line 6) in "
+                      "message 'Speed', found both using bit 0");
+  expect_strict_error("sloppy_statements.dbc", 8, 13,
+                      "expected signal 'Past' to lie within the 8-byte frame");
   // Signals of different multiplex variants share bits legitimately, strict or not.
   const Database mux = parse_string(
       "BO_ 1 M: 8 X\n SG_ Mx M : 0|8@1+ (1,0) [0|0] \"\" X\n"
