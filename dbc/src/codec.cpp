@@ -210,8 +210,10 @@ std::uint64_t to_raw(const Plan& p, double phys, bool& saturated) noexcept {
   return to_integer_raw(p, scaled, saturated);
 }
 
-// The raw value encode writes for phys, counted in result when saturated or not finite.
-std::uint64_t encoded_raw(const Plan& p, double phys, EncodeResult& result) noexcept {
+// The raw value encode writes for phys, counted in result when saturated or not
+// finite; a saturated value also sets *saturated_flag (if given) to 1.
+std::uint64_t encoded_raw(const Plan& p, double phys, EncodeResult& result,
+                          std::uint8_t* saturated_flag) noexcept {
   // Inline, the common case: an integer signal whose value lies inside [min, max]
   // and whose rounded raw value fits its bits (NaN fails these comparisons). The
   // same arithmetic as to_raw, which handles the rest.
@@ -229,7 +231,10 @@ std::uint64_t encoded_raw(const Plan& p, double phys, EncodeResult& result) noex
     return p.has_start_raw ? p.start_raw : to_raw(p, 0.0, saturated);
   }
   const std::uint64_t raw = to_raw(p, phys, saturated);
-  if (saturated) ++result.saturated;
+  if (saturated) {
+    ++result.saturated;
+    if (saturated_flag != nullptr) *saturated_flag = 1;
+  }
   return raw;
 }
 
@@ -526,15 +531,18 @@ double MessageCodec::raw_to_phys(std::uint64_t raw, std::size_t signal) const no
   return to_phys(plans_[signal], raw & plans_[signal].raw_mask);
 }
 
-EncodeResult MessageCodec::encode(std::span<const double> phys,
-                                  std::span<std::uint8_t> data) const noexcept {
+EncodeResult MessageCodec::encode(std::span<const double> phys, std::span<std::uint8_t> data,
+                                  std::span<std::uint8_t> saturated_signals) const noexcept {
   EncodeResult result;
   const std::size_t length = message_->length;
   if (data.size() < length || phys.size() < plans_.size()) {
     result.short_buffer = true;
     return result;
   }
-  if (word_encode_) return encode_word(phys.data(), data.data());
+  const bool flag = saturated_signals.size() >= plans_.size();
+  if (flag) std::fill_n(saturated_signals.data(), plans_.size(), std::uint8_t{0});
+  std::uint8_t* const flags = flag ? saturated_signals.data() : nullptr;
+  if (word_encode_) return encode_word(phys.data(), data.data(), flags);
   std::fill_n(data.data(), length, std::uint8_t{0});
   // The signals of the first 8 bytes are gathered in registers and stored once.
   const bool gather = gather_first_word_;
@@ -546,7 +554,8 @@ EncodeResult MessageCodec::encode(std::span<const double> phys,
     if (p.mux_parent >= 0 && presence(plans_, i, data.data(), length) != Presence::kPresent) {
       continue;
     }
-    const std::uint64_t raw = encoded_raw(p, phys[i], result);
+    std::uint8_t* const signal_flag = flags == nullptr ? nullptr : flags + i;
+    const std::uint64_t raw = encoded_raw(p, phys[i], result, signal_flag);
     if (gather && p.window && p.window_base == 0) {
       (p.window_big_endian ? gathered_be : gathered_le) |= (raw & p.raw_mask) << p.window_shift;
     } else {
@@ -561,13 +570,15 @@ EncodeResult MessageCodec::encode(std::span<const double> phys,
   return result;
 }
 
-EncodeResult MessageCodec::encode_word(const double* phys, std::uint8_t* data) const noexcept {
+EncodeResult MessageCodec::encode_word(const double* phys, std::uint8_t* data,
+                                       std::uint8_t* saturated_signals) const noexcept {
   EncodeResult result;
   Words words;
   // The (masked) raw value written; no two signals share a bit, so OR merges.
   const auto one = [&](std::uint32_t i) {
     const Plan& p = plans_[i];
-    const std::uint64_t raw = encoded_raw(p, phys[i], result) & p.raw_mask;
+    std::uint8_t* const flag = saturated_signals == nullptr ? nullptr : saturated_signals + i;
+    const std::uint64_t raw = encoded_raw(p, phys[i], result, flag) & p.raw_mask;
     const std::uint64_t bits = raw << p.word_shift;
     words.little |= p.big_endian ? 0 : bits;
     words.big |= p.big_endian ? bits : 0;
