@@ -175,6 +175,30 @@ TEST(Codec, SwitchValuesAboveTheTableAndShortMessages) {
   EXPECT_EQ(encode(codec, {1000, 5, 0, 9}), (Bytes{0xE8, 0x03, 0x90}));
 }
 
+TEST(Codec, SaturatedSignalsAreFlaggedOnBothPaths) {
+  // 8 bytes: the word path; 12 bytes: the general one. A is clamped to its
+  // [0|100], B's 300 does not fit 8 bits; C's 7 is fine.
+  const Database db = parse_string(
+      "BO_ 1 Word: 8 X\n SG_ A : 0|8@1+ (1,0) [0|100] \"\" X\n"
+      " SG_ B : 8|8@1+ (1,0) [0|0] \"\" X\n SG_ C : 16|8@1+ (1,0) [0|0] \"\" X\n"
+      "BO_ 2 Long: 12 X\n SG_ A : 0|8@1+ (1,0) [0|100] \"\" X\n"
+      " SG_ B : 8|8@1+ (1,0) [0|0] \"\" X\n SG_ C : 16|8@1+ (1,0) [0|0] \"\" X\n");
+  for (const Message& m : db.messages) {
+    SCOPED_TRACE(m.name);
+    const MessageCodec codec(m);
+    Bytes data(m.length);
+    std::vector<std::uint8_t> flags(3, 0xEE);
+    const EncodeResult r = codec.encode(std::vector<double>{150, 300, 7}, data, flags);
+    EXPECT_EQ(r.saturated, 2u);
+    EXPECT_EQ(flags, (std::vector<std::uint8_t>{1, 1, 0}));
+    EXPECT_EQ(data[0], 100);
+    EXPECT_EQ(data[1], 0xFF);
+    EXPECT_EQ(data[2], 7);
+    codec.encode(std::vector<double>{1, 2, 3}, data, flags);
+    EXPECT_EQ(flags, (std::vector<std::uint8_t>{0, 0, 0}));
+  }
+}
+
 TEST(Codec, CanFd64ByteFrame) {
   const Message& m = message(codec_cases(), "FdBig");
   EXPECT_TRUE(m.fd);
