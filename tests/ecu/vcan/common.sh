@@ -44,6 +44,7 @@ stop_sim() {  # SIGINT: hil-sim prints its final statistics
 # loopback (a bare guest needs the multicast route).
 lcm_url="udpm://239.255.76.67:$((20000 + $$ % 20000))?ttl=0"
 hil_log=$(dirname "$hil_ecu")/../hil-log/hil-log
+hil_command=$(dirname "$hil_ecu")/../hil-command/hil-command
 start_recording() {  # start_recording FILE.lcm: lcm-logger on $lcm_url
   command -v lcm-logger >/dev/null || { echo "SKIPPED: lcm-logger not installed"; exit 77; }
   ip link set lo up 2>/dev/null || true
