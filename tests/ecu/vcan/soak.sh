@@ -9,22 +9,8 @@
 source "$(dirname "$0")/common.sh"
 seconds=${HIL_SOAK_S:-120}
 start_sim $((seconds + 60))
-(
-  while kill -0 "$sim_pid" 2>/dev/null; do
-    echo "$(date +%s.%N) $(awk '/^VmRSS:/ {print $2}' "/proc/$sim_pid/status" 2>/dev/null)"
-    sleep 1
-  done
-) >"$out/rss.txt" &
-started+=($!)
-faults=("wrong-crc frames=1" "stuck-counter frames=1" "skip-counter steps=5"
-  "wrong-dlc dlc=4 frames=1" "silence ms=100 message=ECU_TorqueCmd")
-(
-  i=0
-  while sleep 3; do
-    echo "${faults[$((i % ${#faults[@]}))]}" || exit 0
-    i=$((i + 1))
-  done
-) | "$hil_ecu" --config config/hil.yaml --interface "$iface" --mode speed --target-speed-mps 15 \
+python3 "$(dirname "$0")/soak_driver.py" "$sim_pid" "$seconds" "$out/rss.txt" 2>/dev/null |
+  "$hil_ecu" --config config/hil.yaml --interface "$iface" --mode speed --target-speed-mps 15 \
   --duration "$seconds" --faults-stdin --summary-json "$out/hil-ecu.json" >"$out/hil-ecu.log" 2>&1 || true
 stop_sim
 tail -n 20 "$out/hil-ecu.log"
@@ -34,7 +20,7 @@ import verdict
 ecu = json.load(open(sys.argv[1]))
 stats = verdict.sim_stats(sys.argv[2])
 samples = [line.split() for line in open(sys.argv[3])]
-rss = [(float(t), int(kb)) for t, *kb in samples for kb in kb[:1]]
+rss = [(float(t), int(kb)) for t, kb in samples]
 seconds = int(sys.argv[4])
 f = ecu["faults"]
 silences = len(ecu["silences"])
