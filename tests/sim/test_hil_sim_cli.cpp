@@ -2,32 +2,21 @@
 // 2 for a bad command line, 3 for an unusable configuration, 5 for an interface
 // that cannot be opened (no SocketCAN here, or no such interface).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "tool_run.hpp"
+
 namespace hil::sim::test {
 namespace {
 
-struct ToolRun {
-  int status = -1;
-  std::string out;  // stdout and stderr
-};
+using hil::test::ToolRun;
 
 ToolRun run(const std::string& arguments) {
-  ToolRun r;
-  const std::string command = std::string(HIL_SIM_BINARY) + " " + arguments + " 2>&1";
-  std::FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return hil::test::run_tool(std::string(HIL_SIM_BINARY) + " " + arguments);
 }
 
 const std::string kConfig = std::string(HIL_TEST_SOURCE_DIR) + "/config/hil.yaml";

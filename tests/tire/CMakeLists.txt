@@ -8,7 +8,7 @@ target_compile_definitions(test_tire PRIVATE HIL_TEST_SOURCE_DIR="${PROJECT_SOUR
 hil_benchmark(NAME bench_tire SOURCES bench_tire.cpp LIBS hil_model)
 target_compile_definitions(bench_tire PRIVATE HIL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-hil_gtest(NAME test_hil_tire_cli SOURCES test_hil_tire_cli.cpp LIBS hil_model)
+hil_gtest(NAME test_hil_tire_cli SOURCES test_hil_tire_cli.cpp LIBS hil_model hil_test_tool)
 target_compile_definitions(test_hil_tire_cli PRIVATE HIL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      HIL_TIRE_EXE="$<TARGET_FILE:hil-tire>")
 add_dependencies(test_hil_tire_cli hil-tire)

@@ -1,7 +1,6 @@
 // The hil-tire tool, run as a user would: CSV header, values from the equations,
 // exit statuses, the plot.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdio>
@@ -11,26 +10,15 @@
 #include <vector>
 
 #include "tire_test_support.hpp"
+#include "tool_run.hpp"
 
 namespace hil::model::test {
 namespace {
 
-struct ToolRun {
-  int status = -1;
-  std::string out;  // stdout and stderr
-};
+using hil::test::ToolRun;
 
 ToolRun run(const std::string& arguments) {
-  ToolRun r;
-  const std::string command = std::string(HIL_TIRE_EXE) + " " + arguments + " 2>&1";
-  std::FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return hil::test::run_tool(std::string(HIL_TIRE_EXE) + " " + arguments);
 }
 
 std::vector<std::string> lines(const std::string& text) {
