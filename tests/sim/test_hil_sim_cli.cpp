@@ -42,6 +42,20 @@ TEST(HilSimCli, CheckOfTheDefaultConfigurationSucceedsWithoutABus) {
   EXPECT_NE(r.out.find("configuration valid (3 inputs"), std::string::npos) << r.out;
 }
 
+TEST(HilSimCli, WhatTheDbcParserToleratedIsSaidAtStart) {
+  const std::string dbc = ::testing::TempDir() + "hil_sim_cli_sloppy.dbc";
+  {
+    std::ifstream in(std::string(HIL_TEST_SOURCE_DIR) + "/config/hil.dbc");
+    std::ofstream out(dbc);
+    out << in.rdbuf() << "\nCM_ \"a comment without its semicolon\"\n";
+  }
+  const std::string config = config_with("dbc: hil.dbc", "dbc: " + dbc);
+  const ToolRun r = run("--config " + config + " --check");
+  std::filesystem::remove(config);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("hil-sim: warning: " + dbc + ":"), std::string::npos) << r.out;
+}
+
 TEST(HilSimCli, BadCommandLinesExitTwo) {
   for (const char* args : {"--no-such-option", "--config", "--period-us x --config c.yaml",
                            "--config c.yaml --no-lcm --lcm-can"}) {

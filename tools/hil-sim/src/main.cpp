@@ -166,6 +166,10 @@ int run(const Options& options) {
       commands.key = hil::monitor::load_command_key(config.commands.key_file);
     }
     database = hil::dbc::parse_file(config.dbc_file);
+    // What the parser tolerated (overlapping signals, a missing ';', ...) is said at start.
+    for (const std::string& warning : database.warnings) {
+      std::cerr << "hil-sim: warning: " << warning << "\n";
+    }
     hil::rt::validate_sim_config(config, database);
     model = hil::model::load_vehicle_model(config.vehicle_file);
   } catch (const std::exception& e) {
