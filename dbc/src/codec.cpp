@@ -245,7 +245,8 @@ struct Words {
 };
 Words load_words(const std::uint8_t* data, std::size_t length) noexcept {
   std::array<std::uint8_t, 8> bytes{};
-  std::memcpy(bytes.data(), data, std::min<std::size_t>(length, 8));
+  // A zero-length payload may come with a null pointer, which memcpy must not be given.
+  if (length > 0) std::memcpy(bytes.data(), data, std::min<std::size_t>(length, 8));
   return {load_word(bytes.data(), false), load_word(bytes.data(), true)};
 }
 
@@ -603,7 +604,7 @@ EncodeResult MessageCodec::encode_word(const double* phys, std::uint8_t* data,
   }
   std::array<std::uint8_t, 8> bytes{};
   store_word(bytes.data(), words.little | __builtin_bswap64(words.big), false);
-  std::memcpy(data, bytes.data(), message_->length);
+  if (message_->length > 0) std::memcpy(data, bytes.data(), message_->length);
   return result;
 }
 

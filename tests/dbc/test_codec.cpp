@@ -40,6 +40,16 @@ TEST(Codec, IntelAndMotorolaAcrossByteBoundaries) {
   EXPECT_EQ(encode(codec, d.phys), frame);
 }
 
+TEST(Codec, ZeroLengthMessageEncodesAndDecodesNothingFromAnEmptySpan) {
+  const Database db = parse_string("BO_ 1 Empty: 0 TX\n");
+  const MessageCodec codec(db.messages.at(0));
+  std::vector<double> phys(codec.signal_count());
+  std::vector<std::uint8_t> valid(codec.signal_count());
+  const EncodeResult encoded = codec.encode(phys, std::span<std::uint8_t>{});
+  EXPECT_FALSE(encoded.short_buffer);
+  EXPECT_EQ(codec.decode(std::span<const std::uint8_t>{}, phys, valid).decoded, 0U);
+}
+
 TEST(Codec, MotorolaStartingMidByte) {
   // MotoTen 3|10@0+ = 0x2AB = 0b10'1010'1011: the 4 MSBs 0xA in byte0 bits 3..0,
   // the 6 LSBs 0b101011 in byte1 bits 7..2 = 0xAC.
