@@ -21,17 +21,22 @@ ToolRun run(const std::string& arguments) {
 
 const std::string kConfig = std::string(HIL_TEST_SOURCE_DIR) + "/config/hil.yaml";
 
-// A copy of the default configuration beside the original (its relative paths
-// still resolve), with one text replaced.
+// A copy of the default configuration in the test's temporary directory, with one
+// text replaced and its relative paths made absolute (the source tree stays untouched).
 std::string config_with(const std::string& from, const std::string& to) {
   std::ifstream in(kConfig);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  const std::string path = std::string(HIL_TEST_SOURCE_DIR) + "/config/test_cli_" +
-                           std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                           "_" + std::to_string(std::hash<std::string>{}(to)) + ".yaml";
+  const auto replace = [&text](const std::string& a, const std::string& b) {
+    const std::size_t at = text.find(a);
+    if (at != std::string::npos) text.replace(at, a.size(), b);
+    return at != std::string::npos;
+  };
+  EXPECT_TRUE(replace(from, to)) << from;
+  const std::string config_dir = std::string(HIL_TEST_SOURCE_DIR) + "/config/";
+  replace("dbc: hil.dbc", "dbc: " + config_dir + "hil.dbc");
+  replace("vehicle: vehicles/", "vehicle: " + config_dir + "vehicles/");
+  const std::string path = ::testing::TempDir() + "hil_sim_cli_" +
+                           std::to_string(std::hash<std::string>{}(to)) + ".yaml";
   std::ofstream(path) << text;
   return path;
 }
